@@ -31,7 +31,7 @@ PROOF_MODULES += controller
 # PROOF_controller_FCTS are in the gate (all their goals proved); abs_init,
 # derive_constants and abs_step carry full contracts but still have open goals
 # (docs/controller.md "proof status").
-PROOF_controller_SRCS  := src/controller/abs_law.c src/controller/abs_unit.c
+PROOF_controller_SRCS  := src/controller/abs_law.c src/controller/abs_init.c src/controller/abs_step.c
 PROOF_controller_FCTS  := abs_pedal_to_dac,abs_slip_q10,abs_hysteresis,abs_lock_flag,abs_classify
 PROOF_controller_FCTS  := $(PROOF_controller_FCTS),abs_release_q8,abs_apply_q8,abs_scale_q10
 PROOF_controller_FCTS  := $(PROOF_controller_FCTS),abs_param_error_text,in_range_u32,check_io

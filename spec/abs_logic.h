@@ -12,4 +12,11 @@
 
 /*@ logic integer abs_pedal_dac(integer c) = (c * 4095 + 511) / 1023; */
 
+/* Monotonicity of * and / over the naturals: the provers need them as
+ * lemmas to carry the scaling bounds of abs_state_ok through the
+ * windowed sums and the derived constants (each lemma is a proof goal). */
+/*@ lemma abs_mul_mono: \forall integer a, b, c; 0 <= a <= b && 0 <= c ==> a * c <= b * c;
+    lemma abs_div_mono: \forall integer a, b, c; 0 <= a <= b && 0 < c ==> a / c <= b / c;
+*/
+
 #endif /* SKIDPROOF_ABS_LOGIC_H */

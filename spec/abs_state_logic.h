@@ -70,6 +70,12 @@
     logic integer abs_demand(abs_frame_t *in) =
       in->pedal_adc <= ABS_ADC_MAX ? abs_pedal_dac(in->pedal_adc) : 0;
 
+    // SR-10: the fault discretes of a frame (ABS_FAULT_* bits)
+    logic integer abs_fault_bits(abs_frame_t *in, integer wheel_max, integer nose_max) =
+      (in->wheel_pulses > wheel_max ? 1 : 0) + (in->nose_pulses > nose_max ? 2 : 0) +
+      (in->brake_pressure_adc >= ABS_ADC_MAX ? 4 : 0) +
+      (in->pedal_adc > ABS_ADC_MAX || in->weight_on_wheels > 1 || in->abs_switch > 1 ? 8 : 0);
+
     logic integer abs_slip(integer ref, integer wheel) =
       ref > wheel ? ((ref - wheel) * 1024) / ref : 0;
 */

@@ -135,6 +135,7 @@ const char *abs_param_error_text(int code);
     ensures SR_08_apply_progress: out->situation == ABS_SIT_INCREASE && s->modulating == 1 ==>
               s->cmd_q8 >= \old(s->cmd_q8) + s->apply_q8 || s->cmd_q8 == abs_demand(in) * 256;
     ensures SR_08_hold_bounded: s->hold_left <= s->hold_periods;
+    ensures SR_10_fault_discretes: out->faults == abs_fault_bits(in, s->wheel_max_pulses, s->nose_max_pulses);
     ensures SR_10_wheel_fault: in->wheel_pulses > s->wheel_max_pulses ==>
               (out->faults & ABS_FAULT_WHEEL_SENSOR) != 0 && out->antiskid_inop == 1 && s->modulating == 0;
     ensures SR_10_nose_fault: in->nose_pulses > s->nose_max_pulses ==>

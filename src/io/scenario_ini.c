@@ -63,7 +63,7 @@ static int check_strut(const check_ctx_t *c, const char *section, const plant_st
     return 0;
 }
 
-/* The I/O limits abs_init enforces (src/controller/abs_unit.c), restated
+/* The I/O limits abs_init enforces (src/controller/abs_init.c), restated
  * here only to name the scenario key; abs_init below stays the authority. */
 static int check_controller_io(const check_ctx_t *c, const scenario_t *sc)
 {

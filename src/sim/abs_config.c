@@ -10,7 +10,7 @@
 #define U16(f) offsetof(abs_params_t, f), ABS_FIELD_U16
 #define U32(f) offsetof(abs_params_t, f), ABS_FIELD_U32
 
-/* Ranges equal the ones abs_init accepts (src/controller/abs_unit.c). */
+/* Ranges equal the ones abs_init accepts (src/controller/abs_init.c). */
 const abs_config_key_t abs_config_keys[] = {
     {"window_periods", "periods", 8, 4, 32, 1, U16(window_periods),
      "speed/deceleration estimation window, control periods"},

@@ -1,0 +1,416 @@
+/* abs_step.c -- one control period of the anti-skid unit.
+ *
+ * The period is a chain of small stages, each with its own contract, so
+ * that WP proves every stage on its own and abs_step only composes their
+ * contracts (a single function with all the branches gives a VC that WP
+ * cannot even finish generating). Contract of abs_step: abs_unit.h. */
+#include "abs_unit.h"
+
+/* Validated inputs of one period and the fallback chosen for each bad one. */
+typedef struct abs_inputs {
+    uint16_t demand_dac;   /* pilot demand, DAC counts (0 for a bad pedal count) */
+    uint16_t wheel_pulses; /* in-range wheel count (the last good one for a bad count) */
+    uint16_t nose_pulses;  /* in-range nose count (0 for a bad count) */
+    uint8_t wow;           /* weight on wheels (the last valid value for a bad discrete) */
+    uint8_t armed;         /* antiskid switch (0, manual braking, for a bad discrete) */
+    uint8_t wheel_valid;
+    uint8_t nose_valid;
+    uint8_t press_valid;
+    uint8_t faults; /* ABS_FAULT_* */
+} abs_inputs_t;
+
+/* SR-10: "invalid sensor data leads to a stated fallback and a fault discrete". */
+/*@ requires \valid_read(in) && \valid(v) && \separated(in, v);
+    requires last_wow <= 1 && last_wheel <= wheel_max;
+    assigns *v;
+    ensures v->demand_dac == abs_demand(in) && v->demand_dac <= ABS_DAC_MAX;
+    ensures v->wow == (in->weight_on_wheels <= 1 ? in->weight_on_wheels : last_wow);
+    ensures v->armed == (in->abs_switch == 1 ? 1 : 0);
+    ensures v->wheel_valid == (in->wheel_pulses <= wheel_max ? 1 : 0);
+    ensures v->wheel_pulses == (in->wheel_pulses <= wheel_max ? in->wheel_pulses : last_wheel);
+    ensures v->nose_valid == (in->nose_pulses <= nose_max ? 1 : 0);
+    ensures v->nose_pulses == (in->nose_pulses <= nose_max ? in->nose_pulses : 0);
+    ensures v->press_valid == (in->brake_pressure_adc < ABS_ADC_MAX ? 1 : 0);
+    ensures SR_10_fault_bits: v->faults == abs_fault_bits(in, wheel_max, nose_max);
+*/
+static void validate_inputs(const abs_frame_t *in, uint16_t wheel_max, uint16_t nose_max,
+                            uint8_t last_wow, uint16_t last_wheel, abs_inputs_t *v)
+{
+    uint8_t faults = 0u;
+    v->demand_dac = 0u; /* invalid pedal: no demand (no inadvertent braking) */
+    if (in->pedal_adc <= ABS_ADC_MAX) {
+        v->demand_dac = abs_pedal_to_dac(in->pedal_adc);
+    }
+    v->wow = last_wow; /* invalid discrete: keep the last valid value */
+    if (in->weight_on_wheels <= 1u) {
+        v->wow = in->weight_on_wheels;
+    }
+    v->armed = (in->abs_switch == 1u) ? 1u : 0u; /* invalid switch: disarmed */
+    if (in->pedal_adc > ABS_ADC_MAX || in->weight_on_wheels > 1u || in->abs_switch > 1u) {
+        faults = (uint8_t)(faults + ABS_FAULT_INPUT_RANGE);
+    }
+    v->wheel_valid = 1u;
+    v->wheel_pulses = in->wheel_pulses;
+    if (in->wheel_pulses > wheel_max) {
+        v->wheel_valid = 0u; /* keep the last good count: speeds stay continuous */
+        v->wheel_pulses = last_wheel;
+        faults = (uint8_t)(faults + ABS_FAULT_WHEEL_SENSOR);
+    }
+    v->nose_valid = 1u;
+    v->nose_pulses = in->nose_pulses;
+    if (in->nose_pulses > nose_max) {
+        v->nose_valid = 0u; /* reference from wheel speed and ramp only */
+        v->nose_pulses = 0u;
+        faults = (uint8_t)(faults + ABS_FAULT_NOSE_SENSOR);
+    }
+    v->press_valid = 1u;
+    if (in->brake_pressure_adc >= ABS_ADC_MAX) {
+        v->press_valid = 0u; /* onset pressure from the command instead */
+        faults = (uint8_t)(faults + ABS_FAULT_PRESSURE_SENSOR);
+    }
+    /* the bits are distinct and each added at most once: + is | here */
+    v->faults = faults;
+}
+
+/* Push one count per sensor and recompute the windowed speeds (sum over the
+ * last N periods) and the deceleration (difference to the previous window). */
+/*@ requires \valid(s) && abs_state_ok(s);
+    requires wheel_pulses <= s->wheel_max_pulses && nose_pulses <= s->nose_max_pulses;
+    assigns s->head, s->wheel_ring[0 .. ABS_RING_SIZE - 1], s->nose_ring[0 .. ABS_RING_SIZE - 1],
+            s->wheel_mmps, s->nose_mmps, s->decel_mmps2;
+    ensures abs_state_ok(s);
+*/
+static void update_speeds(abs_state_t *s, uint16_t wheel_pulses, uint16_t nose_pulses)
+{
+    const uint32_t head = (s->head + 1u) % ABS_RING_SIZE;
+    s->head = (uint16_t)head;
+    s->wheel_ring[head] = wheel_pulses;
+    s->nose_ring[head] = nose_pulses;
+    //@ assert abs_ring_ok(s);
+    const uint32_t n = s->window;
+    //@ ghost const integer wmax = s->wheel_max_pulses;
+    //@ ghost const integer nmax = s->nose_max_pulses;
+    uint32_t wheel_new = 0u;
+    uint32_t wheel_old = 0u;
+    uint32_t nose_new = 0u;
+    /*@ loop invariant 0 <= i <= n;
+        loop invariant wheel_new <= i * wmax && wheel_old <= i * wmax && nose_new <= i * nmax;
+        loop assigns i, wheel_new, wheel_old, nose_new;
+        loop variant n - i;
+    */
+    for (uint32_t i = 0u; i < n; i++) {
+        const uint32_t k_new = (head + ABS_RING_SIZE - i) % ABS_RING_SIZE;
+        const uint32_t k_old = (head + ABS_RING_SIZE - n - i) % ABS_RING_SIZE;
+        wheel_new += s->wheel_ring[k_new];
+        wheel_old += s->wheel_ring[k_old];
+        nose_new += s->nose_ring[k_new];
+    }
+    //@ assert wheel_new * s->wheel_scale_q8 <= (n * wmax) * s->wheel_scale_q8;
+    //@ assert nose_new * s->nose_scale_q8 <= (n * nmax) * s->nose_scale_q8;
+    //@ assert (wheel_new * s->wheel_scale_q8) / 256 <= ((n * wmax) * s->wheel_scale_q8) / 256;
+    //@ assert (nose_new * s->nose_scale_q8) / 256 <= ((n * nmax) * s->nose_scale_q8) / 256;
+    s->wheel_mmps = (int32_t)((wheel_new * s->wheel_scale_q8) / 256u);
+    s->nose_mmps = (int32_t)((nose_new * s->nose_scale_q8) / 256u);
+    const int32_t diff = (int32_t)wheel_old - (int32_t)wheel_new;
+    //@ assert -(n * wmax) <= diff <= n * wmax;
+    //@ assert diff * s->wheel_decel_k <= (n * wmax) * s->wheel_decel_k;
+    //@ assert -((n * wmax) * s->wheel_decel_k) <= diff * s->wheel_decel_k;
+    s->decel_mmps2 = diff * (int32_t)s->wheel_decel_k;
+}
+
+/* Reference speed: the nose-wheel speed when valid, never below the
+ * filtered wheel speed nor below a deceleration-limited ramp from the last
+ * reference (before de-rotation the nose wheel does not turn; a failed
+ * sensor reads nothing). */
+/*@ requires \valid_read(s) && abs_state_ok(s) && nose_valid <= 1;
+    assigns \nothing;
+    ensures 0 <= \result <= ABS_SPEED_MAX;
+    ensures \result >= s->wheel_mmps;
+    ensures \result >= s->ref_mmps - s->ref_ramp_mmps;
+    ensures nose_valid == 1 ==> \result >= s->nose_mmps;
+*/
+static int32_t reference_speed(const abs_state_t *s, uint8_t nose_valid)
+{
+    const int32_t ramp = s->ref_mmps - (int32_t)s->ref_ramp_mmps;
+    int32_t ref = s->wheel_mmps;
+    if (ramp > ref) {
+        ref = ramp;
+    }
+    if (nose_valid != 0u && s->nose_mmps > ref) {
+        ref = s->nose_mmps;
+    }
+    return ref;
+}
+
+/* Touchdown protection (1E, 2E): the spin-up latch is cleared while airborne
+ * and set once the wheel is up to speed or the spin-up time has run out. */
+/*@ requires \valid(s) && \valid_read(p) && \separated(s, p);
+    requires wow <= 1 && s->spun_up <= 1;
+    requires 0 <= wheel <= ABS_SPEED_MAX && 0 <= ref <= ABS_SPEED_MAX;
+    requires p->spinup_ratio_q10 <= 1024 && p->spinup_speed_mmps <= 60000;
+    assigns s->wow, s->since_wow, s->spun_up;
+    ensures s->wow == wow && s->spun_up <= 1;
+    ensures wow == 0 ==> s->spun_up == 0 && s->since_wow == 0;
+    ensures wow == 1 && \old(s->spun_up) == 1 ==> s->spun_up == 1;
+    ensures wow == 1 ==> s->since_wow == (\old(s->since_wow) < 65535 ? \old(s->since_wow) + 1 : 65535);
+*/
+static void update_spinup(abs_state_t *s, const abs_params_t *p, uint8_t wow, int32_t wheel,
+                          int32_t ref)
+{
+    s->wow = wow;
+    if (wow == 0u) {
+        s->since_wow = 0u;
+        s->spun_up = 0u;
+        return;
+    }
+    if (s->since_wow < UINT16_MAX) {
+        s->since_wow++;
+    }
+    if ((wheel >= (int32_t)p->spinup_speed_mmps &&
+         wheel * 1024 >= (int32_t)p->spinup_ratio_q10 * ref) ||
+        s->since_wow >= s->spinup_periods) {
+        s->spun_up = 1u;
+    }
+}
+
+/* Skid and lock flags with their hysteresis bands (SR-05, SR-07); outside
+ * modulation every flag and the recovery bookkeeping are reset. */
+/*@ requires \valid(s) && \valid_read(p) && \separated(s, p);
+    requires abs_params_ok(p) && modulating <= 1;
+    requires s->lock_flag <= 1 && s->decel_flag <= 1 && s->slip_flag <= 1;
+    requires 0 <= s->wheel_mmps <= ABS_SPEED_MAX && 0 <= s->ref_mmps <= ABS_SPEED_MAX;
+    assigns s->lock_flag, s->decel_flag, s->slip_flag, s->recovering, s->hold_left;
+    ensures s->lock_flag <= 1 && s->decel_flag <= 1 && s->slip_flag <= 1;
+    behavior modulating:
+      assumes modulating == 1;
+      ensures s->recovering == \old(s->recovering) && s->hold_left == \old(s->hold_left);
+      ensures SR_05_lock_set: s->ref_mmps >= p->lock_min_speed_mmps &&
+              s->wheel_mmps * 1024 < p->lock_enter_ratio_q10 * s->ref_mmps ==> s->lock_flag == 1;
+      ensures SR_07_decel_set: \old(s->decel_flag) == 0 && s->decel_flag == 1 ==>
+              s->decel_mmps2 >= p->decel_enter_mmps2;
+      ensures SR_07_decel_clear: \old(s->decel_flag) == 1 && s->decel_flag == 0 ==>
+              s->decel_mmps2 < p->decel_exit_mmps2;
+      ensures SR_07_slip_set: \old(s->slip_flag) == 0 && s->slip_flag == 1 ==>
+              abs_slip(s->ref_mmps, s->wheel_mmps) >= p->slip_enter_q10;
+      ensures SR_07_slip_clear: \old(s->slip_flag) == 1 && s->slip_flag == 0 ==>
+              abs_slip(s->ref_mmps, s->wheel_mmps) < p->slip_exit_q10;
+    behavior idle:
+      assumes modulating == 0;
+      ensures s->lock_flag == 0 && s->decel_flag == 0 && s->slip_flag == 0;
+      ensures s->recovering == 0 && s->hold_left == 0;
+    complete behaviors;
+    disjoint behaviors;
+*/
+static void update_flags(abs_state_t *s, const abs_params_t *p, uint8_t modulating)
+{
+    if (modulating == 0u) {
+        s->lock_flag = 0u;
+        s->decel_flag = 0u;
+        s->slip_flag = 0u;
+        s->recovering = 0u;
+        s->hold_left = 0u;
+        return;
+    }
+    const int32_t ref = s->ref_mmps;
+    const int32_t wheel = s->wheel_mmps;
+    s->lock_flag = abs_lock_flag(s->lock_flag, ref, wheel, (int32_t)p->lock_min_speed_mmps,
+                                 (int32_t)p->lock_enter_ratio_q10, (int32_t)p->lock_exit_ratio_q10);
+    s->decel_flag = abs_hysteresis(s->decel_flag, s->decel_mmps2, (int32_t)p->decel_enter_mmps2,
+                                   (int32_t)p->decel_exit_mmps2);
+    s->slip_flag = abs_hysteresis(s->slip_flag, abs_slip_q10(ref, wheel),
+                                  (int32_t)p->slip_enter_q10, (int32_t)p->slip_exit_q10);
+}
+
+/* Pressure the wheel could not take at a skid onset: the measured brake
+ * pressure, but not above the command (a saturated or lagging transducer
+ * must not raise the recovery targets). */
+/*@ requires cmd_dac <= ABS_DAC_MAX && press_valid <= 1 && scale_q12 <= 65600;
+    requires press_valid == 1 ==> adc < ABS_ADC_MAX;
+    assigns \nothing;
+    ensures \result <= cmd_dac;
+*/
+static uint16_t onset_pressure(uint16_t cmd_dac, uint8_t press_valid, uint16_t adc,
+                               uint32_t scale_q12)
+{
+    if (press_valid == 0u) {
+        return cmd_dac;
+    }
+    const uint32_t meas_dac = ((uint32_t)adc * scale_q12) / 4096u;
+    return (meas_dac < cmd_dac) ? (uint16_t)meas_dac : cmd_dac;
+}
+
+/* Skid onset remembers the onset pressure and cancels any recovery; a
+ * cleared skid starts the hold (8E) and the re-apply (9E). */
+/*@ requires \valid(s) && modulating <= 1 && skid <= 1 && skid_prev <= 1;
+    requires onset_dac <= ABS_DAC_MAX;
+    assigns s->onset_dac, s->recovering, s->hold_left;
+    behavior onset:
+      assumes modulating == 1 && skid == 1 && skid_prev == 0;
+      ensures s->onset_dac == onset_dac && s->recovering == 0 && s->hold_left == 0;
+    behavior cleared:
+      assumes modulating == 1 && skid == 0 && skid_prev == 1;
+      ensures s->onset_dac == \old(s->onset_dac);
+      ensures s->hold_left == s->hold_periods && s->recovering == 1;
+    behavior steady:
+      assumes modulating == 0 || skid == skid_prev;
+      ensures s->onset_dac == \old(s->onset_dac) && s->recovering == \old(s->recovering);
+      ensures s->hold_left == \old(s->hold_left);
+    complete behaviors;
+    disjoint behaviors;
+*/
+static void skid_transition(abs_state_t *s, uint8_t modulating, uint8_t skid, uint8_t skid_prev,
+                            uint16_t onset_dac)
+{
+    if (modulating == 0u || skid == skid_prev) {
+        return;
+    }
+    if (skid != 0u) {
+        s->onset_dac = onset_dac;
+        s->recovering = 0u;
+        s->hold_left = 0u;
+    } else {
+        s->hold_left = s->hold_periods;
+        s->recovering = 1u;
+    }
+}
+
+/* Command law of one situation (before the demand clamp). */
+/*@ requires 1 <= sit <= 10 && cmd_q8 <= ABS_CMD_Q8_MAX && passthrough <= 1;
+    requires 1 <= drop_q8 <= ABS_CMD_Q8_MAX && 1 <= release_q8 <= ABS_CMD_Q8_MAX;
+    requires 1 <= reapply_q8 <= ABS_CMD_Q8_MAX && 1 <= apply_q8 <= ABS_CMD_Q8_MAX;
+    requires init_dac <= ABS_DAC_MAX && reapply_dac <= demand <= ABS_DAC_MAX;
+    assigns \nothing;
+    ensures \result <= ABS_CMD_Q8_MAX;
+    behavior release_full:
+      assumes sit == ABS_SIT_AIRBORNE || sit == ABS_SIT_NO_SPINUP || sit == ABS_SIT_LOCKED;
+      ensures SR_03_SR_04_SR_05_full_release: \result == 0;
+    behavior drop:
+      assumes sit == ABS_SIT_DECEL || sit == ABS_SIT_SLIP || sit == ABS_SIT_DROP;
+      ensures SR_06_drop_lowers: cmd_q8 / 256 > 0 ==> \result / 256 < cmd_q8 / 256;
+      ensures cmd_q8 / 256 == 0 ==> \result == 0;
+    behavior slow_down:
+      assumes sit == ABS_SIT_SLOW_DOWN;
+      ensures SR_06_slow_down_lowers: cmd_q8 / 256 > 0 ==> \result / 256 < cmd_q8 / 256;
+      ensures cmd_q8 / 256 == 0 ==> \result == 0;
+    behavior hold:
+      assumes sit == ABS_SIT_FINISH;
+      ensures \result == cmd_q8;
+    behavior slow_up:
+      assumes sit == ABS_SIT_SLOW_UP;
+      ensures cmd_q8 < reapply_dac * 256 ==>
+              \result == reapply_dac * 256 || \result == cmd_q8 + reapply_q8;
+      ensures cmd_q8 >= reapply_dac * 256 ==> \result == cmd_q8;
+    behavior pass_through:
+      assumes sit == ABS_SIT_INCREASE && passthrough == 1;
+      ensures SR_13_unmodulated: \result == demand * 256;
+    behavior increase:
+      assumes sit == ABS_SIT_INCREASE && passthrough == 0;
+      ensures cmd_q8 < demand * 256 ==> \result == demand * 256 || \result == cmd_q8 + apply_q8;
+      ensures cmd_q8 >= demand * 256 ==> \result == cmd_q8;
+    complete behaviors;
+    disjoint behaviors;
+*/
+static uint32_t command_law(uint8_t sit, uint32_t cmd_q8, uint8_t passthrough, uint16_t demand,
+                            uint16_t init_dac, uint16_t reapply_dac, uint32_t drop_q8,
+                            uint32_t release_q8, uint32_t reapply_q8, uint32_t apply_q8)
+{
+    if (sit <= ABS_SIT_LOCKED) {
+        return 0u; /* SR-03, SR-04, SR-05: full release */
+    }
+    if (sit <= ABS_SIT_DROP) {
+        return abs_release_q8(cmd_q8, drop_q8, init_dac); /* SR-06: fast drop */
+    }
+    if (sit == ABS_SIT_SLOW_DOWN) {
+        return abs_release_q8(cmd_q8, release_q8, 0u); /* SR-06: skid persists */
+    }
+    if (sit == ABS_SIT_FINISH) {
+        return cmd_q8;
+    }
+    if (sit == ABS_SIT_SLOW_UP) {
+        return abs_apply_q8(cmd_q8, reapply_q8, reapply_dac); /* SR-08 */
+    }
+    if (passthrough != 0u) {
+        return (uint32_t)demand * 256u; /* SR-13: unmodulated */
+    }
+    return abs_apply_q8(cmd_q8, apply_q8, demand);
+}
+
+/* 8E counts its hold down; reaching 10E ends a recovery (the 9E target is
+ * reached or was never needed). */
+/*@ requires \valid(s) && 1 <= sit <= 10;
+    requires sit == ABS_SIT_FINISH ==> s->hold_left > 0;
+    assigns s->hold_left, s->recovering;
+    ensures sit == ABS_SIT_FINISH ==> s->hold_left == \old(s->hold_left) - 1 &&
+                                      s->recovering == \old(s->recovering);
+    ensures sit == ABS_SIT_INCREASE ==> s->hold_left == \old(s->hold_left) && s->recovering == 0;
+    ensures sit != ABS_SIT_FINISH && sit != ABS_SIT_INCREASE ==>
+            s->hold_left == \old(s->hold_left) && s->recovering == \old(s->recovering);
+*/
+static void advance_recovery(abs_state_t *s, uint8_t sit)
+{
+    if (sit == ABS_SIT_FINISH) {
+        s->hold_left--;
+    } else if (sit == ABS_SIT_INCREASE) {
+        s->recovering = 0u;
+    }
+}
+
+/* SR-01, SR-02: never above pilot demand (nor, therefore, full scale). */
+/*@ requires demand <= ABS_DAC_MAX;
+    assigns \nothing;
+    ensures \result == (cmd_q8 > demand * 256 ? demand * 256 : cmd_q8);
+    ensures \result <= cmd_q8 && \result <= demand * 256;
+*/
+static uint32_t clamp_to_demand(uint32_t cmd_q8, uint16_t demand)
+{
+    const uint32_t demand_q8 = (uint32_t)demand * 256u;
+    return (cmd_q8 > demand_q8) ? demand_q8 : cmd_q8;
+}
+
+void abs_step(abs_state_t *s, const abs_params_t *p, const abs_frame_t *in, abs_output_t *out)
+{
+    abs_inputs_t v;
+    validate_inputs(in, s->wheel_max_pulses, s->nose_max_pulses, s->wow, s->last_wheel_pulses, &v);
+    if (v.wheel_valid != 0u) {
+        s->last_wheel_pulses = v.wheel_pulses;
+    }
+    update_speeds(s, v.wheel_pulses, v.nose_pulses);
+    s->ref_mmps = reference_speed(s, v.nose_valid);
+    update_spinup(s, p, v.wow, s->wheel_mmps, s->ref_mmps);
+
+    const uint8_t passthrough =
+        (v.armed == 0u || v.wheel_valid == 0u || s->ref_mmps < (int32_t)p->low_speed_mmps) ? 1u : 0u;
+    const uint8_t modulating = (v.wow != 0u && s->spun_up != 0u && passthrough == 0u) ? 1u : 0u;
+    const uint8_t skid_prev = (s->decel_flag != 0u || s->slip_flag != 0u) ? 1u : 0u;
+    const uint16_t cmd_dac = (uint16_t)(s->cmd_q8 / 256u);
+    s->modulating = modulating;
+    update_flags(s, p, modulating);
+    const uint8_t skid = (s->decel_flag != 0u || s->slip_flag != 0u) ? 1u : 0u;
+    skid_transition(s, modulating, skid, skid_prev,
+                    onset_pressure(cmd_dac, v.press_valid, in->brake_pressure_adc,
+                                   s->press_scale_q12));
+
+    const uint16_t init_dac = abs_scale_q10(s->onset_dac, p->drop_ratio_q10);
+    const uint16_t reapply_full = abs_scale_q10(s->onset_dac, p->reapply_ratio_q10);
+    const uint16_t reapply_dac = (reapply_full > v.demand_dac) ? v.demand_dac : reapply_full;
+    s->reapply_target_dac = reapply_dac;
+    const uint8_t above_init = (cmd_dac > init_dac) ? 1u : 0u;
+    const uint8_t holding = (s->hold_left > 0u) ? 1u : 0u;
+    const uint8_t reapplying =
+        (s->recovering != 0u && s->cmd_q8 < (uint32_t)reapply_dac * 256u) ? 1u : 0u;
+
+    const uint8_t sit = abs_classify(v.wow, s->spun_up, passthrough, s->lock_flag, skid, skid_prev,
+                                     s->decel_flag, above_init, holding, reapplying);
+    const uint32_t law = command_law(sit, s->cmd_q8, passthrough, v.demand_dac, init_dac,
+                                     reapply_dac, s->drop_q8, s->release_q8, s->reapply_q8,
+                                     s->apply_q8);
+    advance_recovery(s, sit);
+    const uint32_t cmd = clamp_to_demand(law, v.demand_dac);
+    s->cmd_q8 = cmd;
+    s->situation = sit;
+
+    out->valve_dac = (uint16_t)(cmd / 256u);
+    out->situation = sit;
+    out->faults = v.faults;
+    out->antiskid_inop = (v.armed == 0u || v.wheel_valid == 0u) ? 1u : 0u;
+}
