@@ -6,10 +6,11 @@
  *
  * Input: one parameter-selection byte (defaults; defaults on another I/O;
  * every field in its documented range; all in range but one arbitrary
- * field; anything), the parameters it asks for, then a
- * sequence of 9-byte I/O frame records (control byte with discretes, an
- * injection selector and a repeat count; pedal, wheel, nose and pressure
- * counts). After every abs_step the oracle below checks, from the frame and
+ * field; anything), the parameters it asks for (decoded through one field
+ * table, param_fields), then a sequence of 9-byte I/O frame records
+ * (control byte with discretes, an injection selector and a repeat count;
+ * pedal, wheel, nose and pressure counts), run for at most MAX_STEPS
+ * periods. After every abs_step the oracle below checks, from the frame and
  * the previous output only (not from the unit's internal flags), the safety
  * requirements the controller headers state; a violation aborts.
  *
@@ -39,9 +40,21 @@
 #include <string.h>
 
 #include "abs_unit.h"
+#include "../common/fuzz_attr.h"
 #include "../common/fuzz_bytes.h"
 
-#define MAX_STEPS 512u
+/* Periods per input; frames beyond them are ignored. The cost of an input
+ * is its number of periods (each runs abs_step and the oracle), and at 512
+ * the harness managed about 50k exec/s without sanitizers against 100k
+ * wanted. 128 periods are 64 ms to 1.28 s of braking: enough to fill the
+ * largest speed window twice (2 x 32), to run out an 8E hold of up to 128
+ * periods, and for several skid cycles; only longer timers (spin-up
+ * timeouts, holds above 128 periods) need more and are reached by inputs
+ * that choose a longer period_us. -DMAX_STEPS=N overrides it for
+ * experiments. */
+#ifndef MAX_STEPS
+#define MAX_STEPS 128u
+#endif
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -63,92 +76,123 @@ static void default_io(abs_io_config_t *io)
     io->supply_kpa = 20684u;
 }
 
-static uint16_t draw16(fuzz_bytes_t *b, uint32_t lo, uint32_t hi, int raw)
-{
-    return raw ? fb_u16(b) : (uint16_t)fb_range_u32(b, lo, hi);
-}
-
-static uint32_t draw32(fuzz_bytes_t *b, uint32_t lo, uint32_t hi, int raw)
-{
-    return raw ? fb_u32(b) : fb_range_u32(b, lo, hi);
-}
-
-static void draw_io(fuzz_bytes_t *b, abs_io_config_t *io, int raw)
-{
-    io->period_us = draw16(b, 500u, 10000u, raw);
-    io->wheel_pulses_per_rev = draw16(b, 1u, 4096u, raw);
-    io->wheel_radius_mm = draw16(b, 100u, 2000u, raw);
-    io->nose_pulses_per_rev = draw16(b, 1u, 4096u, raw);
-    io->nose_radius_mm = draw16(b, 100u, 2000u, raw);
-    io->supply_kpa = draw16(b, 1000u, 65535u, raw);
-    uint32_t fs_hi = 4u * (uint32_t)io->supply_kpa;
-    io->pressure_full_scale_kpa = draw16(b, 1000u, fs_hi > 65535u ? 65535u : fs_hi, raw);
-}
-
-/* Every threshold inside its documented range (raw: any value). */
-static void draw_params(fuzz_bytes_t *b, abs_params_t *p, int raw)
-{
-    p->window_periods = draw16(b, 4u, 32u, raw);
-    p->sensor_max_mmps = draw32(b, 50000u, 250000u, raw);
-    p->ref_decel_limit_mmps2 = draw32(b, 1000u, 30000u, raw);
-    p->low_speed_mmps = draw32(b, 0u, 30000u, raw);
-    p->spinup_speed_mmps = draw32(b, 1000u, 60000u, raw);
-    p->spinup_ratio_q10 = draw16(b, 512u, 1024u, raw);
-    p->spinup_timeout_ms = draw16(b, 0u, 10000u, raw);
-    p->lock_enter_ratio_q10 = draw16(b, 102u, 922u, raw);
-    p->lock_exit_ratio_q10 = draw16(b, p->lock_enter_ratio_q10 <= 1024u ? p->lock_enter_ratio_q10 : 0u,
-                                    1024u, raw);
-    p->lock_min_speed_mmps = draw32(b, 1000u, 60000u, raw);
-    p->decel_enter_mmps2 = draw32(b, 2000u, 200000u, raw);
-    p->decel_exit_mmps2 = draw32(b, 0u, p->decel_enter_mmps2 > 0u ? p->decel_enter_mmps2 - 1u : 0u, raw);
-    p->slip_enter_q10 = draw16(b, 10u, 512u, raw);
-    p->slip_exit_q10 = draw16(b, 0u, p->slip_enter_q10 > 0u ? p->slip_enter_q10 - 1u : 0u, raw);
-    p->drop_ratio_q10 = draw16(b, 0u, 1023u, raw);
-    p->drop_rate_kpa_per_s = draw32(b, 1000u, 10000000u, raw);
-    p->release_rate_kpa_per_s = draw32(b, 100u, 1000000u, raw);
-    p->hold_ms = draw16(b, 0u, 1000u, raw);
-    p->reapply_ratio_q10 = draw16(b, 0u, 1024u, raw);
-    p->reapply_rate_kpa_per_s = draw32(b, 100u, 1000000u, raw);
-    p->apply_rate_kpa_per_s = draw32(b, p->reapply_rate_kpa_per_s <= 10000000u ? p->reapply_rate_kpa_per_s : 0u,
-                                     10000000u, raw);
-}
-
-/* Every integer field of abs_params_t (io included), for single-field faults. */
-#define FIELD(f) {offsetof(abs_params_t, f), sizeof(((abs_params_t *)0)->f)}
-static const struct { size_t off; size_t size; } param_fields[] = {
-    FIELD(io.period_us), FIELD(io.wheel_pulses_per_rev), FIELD(io.wheel_radius_mm),
-    FIELD(io.nose_pulses_per_rev), FIELD(io.nose_radius_mm), FIELD(io.pressure_full_scale_kpa),
-    FIELD(io.supply_kpa), FIELD(window_periods), FIELD(sensor_max_mmps),
-    FIELD(ref_decel_limit_mmps2), FIELD(low_speed_mmps), FIELD(spinup_speed_mmps),
-    FIELD(spinup_ratio_q10), FIELD(spinup_timeout_ms), FIELD(lock_enter_ratio_q10),
-    FIELD(lock_exit_ratio_q10), FIELD(lock_min_speed_mmps), FIELD(decel_enter_mmps2),
-    FIELD(decel_exit_mmps2), FIELD(slip_enter_q10), FIELD(slip_exit_q10), FIELD(drop_ratio_q10),
-    FIELD(drop_rate_kpa_per_s), FIELD(release_rate_kpa_per_s), FIELD(hold_ms),
-    FIELD(reapply_ratio_q10), FIELD(reapply_rate_kpa_per_s), FIELD(apply_rate_kpa_per_s),
+/* A range bound taken from a field decoded earlier (ref), so that an
+ * in-range draw also respects the ordering constraints of abs_params.h. */
+enum bound_rule {
+    BOUND_FIXED,     /* lo..hi as written */
+    BOUND_LO_REF,    /* lo = ref (if ref <= hi, else the table's lo) */
+    BOUND_HI_BELOW,  /* hi = ref - 1 (0 if ref = 0) */
+    BOUND_HI_4X      /* hi = min(4 * ref, the table's hi) */
 };
-#undef FIELD
 
-/* One field (chosen by the input) gets an arbitrary value, the rest stay. */
-static void break_one_field(fuzz_bytes_t *b, abs_params_t *p)
+typedef struct param_field {
+    size_t off;
+    size_t size;     /* 2 or 4 bytes */
+    uint32_t lo, hi; /* documented range (abs_params.h) */
+    enum bound_rule rule;
+    size_t ref;      /* index into param_fields of the bounding field */
+} param_field_t;
+
+#define FIELD(f, lo, hi, rule, ref) \
+    {offsetof(abs_params_t, f), sizeof(((abs_params_t *)0)->f), lo, hi, rule, ref}
+#define FIXED(f, lo, hi) FIELD(f, lo, hi, BOUND_FIXED, 0u)
+/* Decoding order (the corpus depends on it): the 7 I/O fields, supply before
+ * full scale, then the thresholds. */
+#define IO_FIELDS 7u
+static const param_field_t param_fields[] = {
+    FIXED(io.period_us, 500u, 10000u),
+    FIXED(io.wheel_pulses_per_rev, 1u, 4096u),
+    FIXED(io.wheel_radius_mm, 100u, 2000u),
+    FIXED(io.nose_pulses_per_rev, 1u, 4096u),
+    FIXED(io.nose_radius_mm, 100u, 2000u),
+    FIXED(io.supply_kpa, 1000u, 65535u),                              /* 5 */
+    FIELD(io.pressure_full_scale_kpa, 1000u, 65535u, BOUND_HI_4X, 5u),
+    FIXED(window_periods, 4u, 32u),
+    FIXED(sensor_max_mmps, 50000u, 250000u),
+    FIXED(ref_decel_limit_mmps2, 1000u, 30000u),
+    FIXED(low_speed_mmps, 0u, 30000u),
+    FIXED(spinup_speed_mmps, 1000u, 60000u),
+    FIXED(spinup_ratio_q10, 512u, 1024u),
+    FIXED(spinup_timeout_ms, 0u, 10000u),
+    FIXED(lock_enter_ratio_q10, 102u, 922u),                          /* 14 */
+    FIELD(lock_exit_ratio_q10, 0u, 1024u, BOUND_LO_REF, 14u),
+    FIXED(lock_min_speed_mmps, 1000u, 60000u),
+    FIXED(decel_enter_mmps2, 2000u, 200000u),                         /* 17 */
+    FIELD(decel_exit_mmps2, 0u, 0u, BOUND_HI_BELOW, 17u),
+    FIXED(slip_enter_q10, 10u, 512u),                                 /* 19 */
+    FIELD(slip_exit_q10, 0u, 0u, BOUND_HI_BELOW, 19u),
+    FIXED(drop_ratio_q10, 0u, 1023u),
+    FIXED(drop_rate_kpa_per_s, 1000u, 10000000u),
+    FIXED(release_rate_kpa_per_s, 100u, 1000000u),
+    FIXED(hold_ms, 0u, 1000u),
+    FIXED(reapply_ratio_q10, 0u, 1024u),
+    FIXED(reapply_rate_kpa_per_s, 100u, 1000000u),                    /* 26 */
+    FIELD(apply_rate_kpa_per_s, 0u, 10000000u, BOUND_LO_REF, 26u),
+};
+#undef FIXED
+#undef FIELD
+#define PARAM_FIELDS (sizeof param_fields / sizeof param_fields[0])
+
+static uint32_t field_get(const abs_params_t *p, size_t k)
 {
-    const size_t k = fb_u8(b) % (sizeof param_fields / sizeof param_fields[0]);
+    const unsigned char *raw = (const unsigned char *)p + param_fields[k].off;
+    if (param_fields[k].size == sizeof(uint16_t)) {
+        uint16_t v;
+        memcpy(&v, raw, sizeof v);
+        return v;
+    }
+    uint32_t v;
+    memcpy(&v, raw, sizeof v);
+    return v;
+}
+
+static void field_set(abs_params_t *p, size_t k, uint32_t v)
+{
     unsigned char *raw = (unsigned char *)p + param_fields[k].off;
     if (param_fields[k].size == sizeof(uint16_t)) {
-        uint16_t v = fb_u16(b);
-        memcpy(raw, &v, sizeof v);
+        const uint16_t v16 = (uint16_t)v;
+        memcpy(raw, &v16, sizeof v16);
     } else {
-        uint32_t v = fb_u32(b);
         memcpy(raw, &v, sizeof v);
     }
 }
 
-static int in(uint32_t v, uint32_t lo, uint32_t hi)
+/* Fields first..last-1 from the input: inside their documented range (the
+ * bounds of the ordered pairs taken from their partner), or raw: any value. */
+static void draw_fields(fuzz_bytes_t *b, abs_params_t *p, size_t first, size_t last, int raw)
+{
+    for (size_t k = first; k < last; k++) {
+        const param_field_t *d = &param_fields[k];
+        if (raw) {
+            field_set(p, k, d->size == sizeof(uint16_t) ? fb_u16(b) : fb_u32(b));
+            continue;
+        }
+        const uint32_t ref = field_get(p, d->ref);
+        uint32_t lo = d->lo, hi = d->hi;
+        switch (d->rule) {
+        case BOUND_LO_REF: lo = ref <= hi ? ref : lo; break;
+        case BOUND_HI_BELOW: hi = ref > 0u ? ref - 1u : 0u; break;
+        case BOUND_HI_4X: hi = 4u * ref < hi ? 4u * ref : hi; break;
+        default: break;
+        }
+        field_set(p, k, fb_range_u32(b, lo, hi));
+    }
+}
+
+/* One field (chosen by the input) gets an arbitrary value, the rest stay. */
+static void break_one_field(fuzz_bytes_t *b, abs_params_t *p)
+{
+    const size_t k = fb_u8(b) % PARAM_FIELDS;
+    field_set(p, k, param_fields[k].size == sizeof(uint16_t) ? fb_u16(b) : fb_u32(b));
+}
+
+FUZZ_ORACLE static int in(uint32_t v, uint32_t lo, uint32_t hi)
 {
     return v >= lo && v <= hi;
 }
 
 /* The ranges abs_params.h documents, written independently of abs_init. */
-static int documented_ranges_hold(const abs_params_t *p)
+FUZZ_ORACLE static int documented_ranges_hold(const abs_params_t *p)
 {
     const abs_io_config_t *io = &p->io;
     return in(io->period_us, 500u, 10000u) && in(io->wheel_pulses_per_rev, 1u, 4096u) &&
@@ -170,7 +214,7 @@ static int documented_ranges_hold(const abs_params_t *p)
            in(p->apply_rate_kpa_per_s, p->reapply_rate_kpa_per_s, 10000000u);
 }
 
-static void check_state(const abs_state_t *s, unsigned step)
+FUZZ_ORACLE static void check_state(const abs_state_t *s, unsigned step)
 {
     if (s->wheel_mmps < 0 || s->wheel_mmps > ABS_SPEED_MAX || s->nose_mmps < 0 ||
         s->nose_mmps > ABS_SPEED_MAX || s->ref_mmps < 0 || s->ref_mmps > ABS_SPEED_MAX) {
@@ -188,12 +232,32 @@ static void check_state(const abs_state_t *s, unsigned step)
     }
 }
 
+FUZZ_ORACLE static void check_init(int rc, const abs_params_t *p, const abs_state_t *s)
+{
+    const int doc_ok = documented_ranges_hold(p);
+    if (rc < ABS_PARAM_OK || rc >= ABS_PARAM_COUNT) {
+        fail("SR-11 abs_init returned an unknown code", 0u);
+    }
+    if (abs_param_error_text(rc) == NULL) {
+        fail("SR-11 abs_init code without a text", 0u);
+    }
+    if (rc == ABS_PARAM_OK && (!doc_ok || s->initialized != 1u)) {
+        fail("SR-11 abs_init accepted parameters outside the documented ranges", 0u);
+    }
+    if (rc != ABS_PARAM_OK && doc_ok && rc != ABS_PARAM_SCALING) {
+        fail("SR-11 abs_init refused documented-valid parameters (not a scaling limit)", 0u);
+    }
+    if (rc == ABS_PARAM_OK) {
+        check_state(s, 0u);
+    }
+}
+
 typedef struct oracle_ctx {
     uint8_t last_wow;   /* last valid weight-on-wheels discrete */
     uint16_t prev_dac;  /* valve command of the previous period */
 } oracle_ctx_t;
 
-static void check_step(oracle_ctx_t *o, const abs_state_t *s, const abs_frame_t *f,
+FUZZ_ORACLE static void check_step(oracle_ctx_t *o, const abs_state_t *s, const abs_frame_t *f,
                        const abs_output_t *out, unsigned step)
 {
     const int pedal_ok = f->pedal_adc <= ABS_ADC_MAX;
@@ -302,41 +366,24 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     default_io(&io);
     abs_params_default(&p, &io);
     switch (mode & 3u) {
-    case 0u: break;                      /* the default unit */
-    case 1u: draw_io(&b, &p.io, 0); break; /* defaults on another I/O */
-    case 2u:
-        draw_io(&b, &p.io, 0);
-        draw_params(&b, &p, 0);          /* everything inside its range */
-        break;
+    case 0u: break;                                       /* the default unit */
+    case 1u: draw_fields(&b, &p, 0u, IO_FIELDS, 0); break; /* defaults on another I/O */
+    case 2u: draw_fields(&b, &p, 0u, PARAM_FIELDS, 0); break; /* all inside their ranges */
     default:
         if ((mode & 8u) != 0u) {
-            draw_io(&b, &p.io, 0);
-            draw_params(&b, &p, 0);
-            break_one_field(&b, &p);     /* in range but one field */
-        } else {
-            draw_io(&b, &p.io, (mode & 4u) != 0u);
-            draw_params(&b, &p, 1);      /* anything: mostly refused */
+            draw_fields(&b, &p, 0u, PARAM_FIELDS, 0);
+            break_one_field(&b, &p);                      /* in range but one field */
+        } else {                                          /* anything: mostly refused */
+            draw_fields(&b, &p, 0u, IO_FIELDS, (mode & 4u) != 0u);
+            draw_fields(&b, &p, IO_FIELDS, PARAM_FIELDS, 1);
         }
         break;
     }
     const int rc = abs_init(&s, &p);
-    const int doc_ok = documented_ranges_hold(&p);
-    if (rc < ABS_PARAM_OK || rc >= ABS_PARAM_COUNT) {
-        fail("SR-11 abs_init returned an unknown code", 0u);
-    }
-    if (abs_param_error_text(rc) == NULL) {
-        fail("SR-11 abs_init code without a text", 0u);
-    }
-    if (rc == ABS_PARAM_OK && (!doc_ok || s.initialized != 1u)) {
-        fail("SR-11 abs_init accepted parameters outside the documented ranges", 0u);
-    }
-    if (rc != ABS_PARAM_OK && doc_ok && rc != ABS_PARAM_SCALING) {
-        fail("SR-11 abs_init refused documented-valid parameters (not a scaling limit)", 0u);
-    }
+    check_init(rc, &p, &s);
     if (rc != ABS_PARAM_OK) {
         return 0;
     }
-    check_state(&s, 0u);
     oracle_ctx_t o = {0u, 0u};
     unsigned step = 0u;
     while (fb_left(&b) > 0u && step < MAX_STEPS) {
