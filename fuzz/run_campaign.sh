@@ -47,6 +47,11 @@ count_crashes() { # DIR
 
 run_campaign() {
     local date; date=$(date -u +%Y-%m-%dT%H:%M:%SZ)
+    # The tree the binaries were just built from (make runs us right after):
+    # HEAD and the paths under src/ and fuzz/ that differ from it.
+    local commit dirty
+    commit=$(git rev-parse --short HEAD 2>/dev/null)
+    dirty=$(git status --porcelain -- src fuzz 2>/dev/null | awk '{print $2}' | tr '\n' ' ')
     local n
     for n in "$@"; do
         local crash_dir=fuzz/crashes/$n log=$work/$n.log
@@ -65,12 +70,14 @@ run_campaign() {
         local execs; execs=$(last_execs "$log")
         local span=$((t1 - t0 > 0 ? t1 - t0 : 1))
         jq -cn --arg h "$n" --arg date "$date" --arg clang "$clang_version" \
+            --arg commit "$commit" --arg dirty "$dirty" \
             --argjson seconds $((t1 - t0)) --argjson rc $rc \
             --argjson execs "$execs" --argjson eps $((execs / span)) \
             --argjson cov "$(last_status cov "$log")0" --argjson ft "$(last_status ft "$log")0" \
             --argjson corp "$(find "$work/$n" "fuzz/corpus/$n" -type f | wc -l)" \
             --argjson crashes $((after - before)) \
-            '{harness:$h, date:$date, clang:$clang, seconds:$seconds, execs:$execs,
+            '{harness:$h, date:$date, clang:$clang, commit:$commit, uncommitted:$dirty,
+              seconds:$seconds, execs:$execs,
               exec_per_s:$eps, coverage_edges:($cov/10|floor),
               features:($ft/10|floor), corpus_files:$corp, crashes:$crashes, exit_status:$rc}' \
             >> "$report_dir/history.jsonl"
@@ -120,25 +127,28 @@ run_merge() {
 
 run_bench() {
     local n rows=() out=$report_dir/bench${BENCH_TAG:+-$BENCH_TAG}.json
+    local build=${BENCH_BUILD:-${BENCH_TAG:-asan+ubsan}}
     for n in "$@"; do
         local tmp=$work/$n.bench log=$work/$n.bench.log
         rm -rf "$tmp" && mkdir -p "$tmp" && cp "fuzz/corpus/$n"/* "$tmp/" 2>/dev/null
-        # shellcheck disable=SC2046
-        taskset -c 0 "$bin_dir/$n" $(fuzz_opts "$n") -max_total_time="$secs" -print_final_stats=1 \
-            -artifact_prefix="$work/" "$tmp" > "$log" 2>&1
+        local cmd; cmd="taskset -c 0 $bin_dir/$n $(fuzz_opts "$n" | tr '\n' ' ')-max_total_time=$secs -print_final_stats=1 -artifact_prefix=$work/ $tmp"
+        # shellcheck disable=SC2086
+        $cmd > "$log" 2>&1
         rows+=("$(jq -cn --arg h "$n" --argjson e "$(stat_of number_of_executed_units "$log")0" \
                  --argjson s "$(stat_of average_exec_per_sec "$log")0" --argjson t "$secs" \
-                 '{harness:$h, seconds:$t, execs:($e/10|floor), exec_per_s:($s/10|floor)}')")
+                 --arg cmd "$cmd" \
+                 '{harness:$h, seconds:$t, execs:($e/10|floor), exec_per_s:($s/10|floor), command:$cmd}')")
         rm -rf "$tmp"
     done
     printf '%s\n' "${rows[@]}" | jq -s --arg clang "$clang_version" --arg date "$(date -u +%FT%TZ)" \
-        --arg build "${BENCH_TAG:-asan+ubsan}" --arg bin "$bin_dir" \
+        --arg build "$build" --arg bin "$bin_dir" \
         '{date:$date, clang:$clang, build:$build, binaries:$bin,
-          load_average:"'"$(cut -d' ' -f1-3 /proc/loadavg)"'", note:"one core (taskset -c 0), committed corpus as the start, no inputs kept; targets abs_step >= 100000, scenario_ini >= 20000 exec/s",
+          load_average:"'"$(cut -d' ' -f1-3 /proc/loadavg)"'", note:"one core (taskset -c 0), committed corpus as the start (a copy), no inputs kept; the cores may be shared (see load_average); targets abs_step >= 100000, scenario_ini >= 20000 exec/s",
           harnesses:.}' > "$out"
-    echo "bench-fuzz ($out, build ${BENCH_TAG:-asan+ubsan}; load average $(cut -d' ' -f1-3 /proc/loadavg)):"
+    echo "bench-fuzz ($out); build $build; load average $(cut -d' ' -f1-3 /proc/loadavg):"
     jq -r '["harness","seconds","execs","exec/s"], (.harnesses[] | [.harness,.seconds,.execs,.exec_per_s]) | @tsv' \
         "$out" | column -t
+    jq -r '.harnesses[] | "  \(.harness): \(.command)"' "$out"
 }
 
 case $mode in

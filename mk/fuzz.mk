@@ -27,6 +27,9 @@ FUZZ_LIB_OBJS := $(patsubst %.c,$(FUZZ_BUILD)/obj/%.o,$(LIB_SRCS))
 FUZZ_LIB      := $(FUZZ_BUILD)/libskidproof_fuzz.a
 FUZZ_BINS     := $(addprefix $(FUZZ_BUILD)/,$(FUZZ_NAMES))
 FUZZ_HDRS     := $(wildcard fuzz/common/*.h)
+# -ldl: scenario_ini's fopen hands other paths on with dlsym(RTLD_NEXT)
+# (in libc itself from glibc 2.34; older ones need the library).
+FUZZ_LDLIBS   := $(LDLIBS) -ldl
 
 REPLAY_CC     ?= gcc
 REPLAY_BUILD  := $(BUILD)/fuzz-replay
@@ -44,9 +47,9 @@ $(FUZZ_LIB): $(FUZZ_LIB_OBJS)
 
 define fuzz_bin_rules
 $(FUZZ_BUILD)/$(1): fuzz/$(1)/$(1).c $(FUZZ_HDRS) $(FUZZ_LIB)
-	$(FUZZ_CC) $(CPPFLAGS) $(FUZZ_CFLAGS) $(WARN) -fsanitize=fuzzer -o $$@ $$< $(FUZZ_LIB) $(LDLIBS)
+	$(FUZZ_CC) $(CPPFLAGS) $(FUZZ_CFLAGS) $(WARN) -fsanitize=fuzzer -o $$@ $$< $(FUZZ_LIB) $(FUZZ_LDLIBS)
 $(REPLAY_BUILD)/$(1): fuzz/$(1)/$(1).c fuzz/replay_main.c $(FUZZ_HDRS) $(REPLAY_LIB)
-	$(REPLAY_CC) $(CPPFLAGS) $(REPLAY_CFLAGS) $(WARN) -o $$@ $$< fuzz/replay_main.c $(REPLAY_LIB) $(LDLIBS)
+	$(REPLAY_CC) $(CPPFLAGS) $(REPLAY_CFLAGS) $(WARN) -o $$@ $$< fuzz/replay_main.c $(REPLAY_LIB) $(FUZZ_LDLIBS)
 endef
 
 $(REPLAY_BUILD)/obj/%.o: %.c | $(BUILD)/.bootstrapped
@@ -71,7 +74,7 @@ $(FUZZ_FAST_LIB): $(FUZZ_FAST_LIB_OBJS)
 	rm -f $@ && ar rcs $@ $^
 define fuzz_fast_rules
 $(FUZZ_FAST_BUILD)/$(1): fuzz/$(1)/$(1).c $(FUZZ_HDRS) $(FUZZ_FAST_LIB)
-	$(FUZZ_CC) $(CPPFLAGS) $(CSTD) -O2 -g $(WARN) -fsanitize=fuzzer -o $$@ $$< $(FUZZ_FAST_LIB) $(LDLIBS)
+	$(FUZZ_CC) $(CPPFLAGS) $(CSTD) -O2 -g $(WARN) -fsanitize=fuzzer -o $$@ $$< $(FUZZ_FAST_LIB) $(FUZZ_LDLIBS)
 endef
 $(foreach n,$(FUZZ_NAMES),$(eval $(call fuzz_fast_rules,$(n))))
 -include $(FUZZ_FAST_LIB_OBJS:.o=.d)
@@ -97,8 +100,11 @@ fuzz-replay: $(REPLAY_BINS)
 	done; exit $$fail
 
 bench-fuzz: $(FUZZ_BINS) $(FUZZ_FAST_BINS)
-	$(FUZZ_RUN) bench $(FUZZ_BENCH_SECONDS) $(FUZZ_BUILD) $(FUZZ_WORK) $(FUZZ_NAMES)
-	BENCH_TAG=fast $(FUZZ_BUILD)/run_campaign.sh bench $(FUZZ_BENCH_SECONDS) $(FUZZ_FAST_BUILD) $(FUZZ_WORK) $(FUZZ_NAMES)
+	cp fuzz/run_campaign.sh $(FUZZ_BUILD)/run_campaign.sh
+	BENCH_BUILD="asan+ubsan: $(FUZZ_CC) -O1 -fsanitize=fuzzer,address,undefined (the campaign build)" \
+	  $(FUZZ_BUILD)/run_campaign.sh bench $(FUZZ_BENCH_SECONDS) $(FUZZ_BUILD) $(FUZZ_WORK) $(FUZZ_NAMES)
+	BENCH_TAG=fast BENCH_BUILD="plain: $(FUZZ_CC) -O2 -fsanitize=fuzzer, no ASan/UBSan" \
+	  $(FUZZ_BUILD)/run_campaign.sh bench $(FUZZ_BENCH_SECONDS) $(FUZZ_FAST_BUILD) $(FUZZ_WORK) $(FUZZ_NAMES)
 
 ifdef BENCH_TARGETS
 BENCH_TARGETS += bench-fuzz
@@ -122,7 +128,7 @@ FUZZ_PLAIN_BINS := $(addprefix $(BUILD)/fuzz-plain/,$(FUZZ_NAMES))
 define fuzz_plain_rules
 $(BUILD)/fuzz-plain/$(1): fuzz/$(1)/$(1).c fuzz/replay_main.c $(FUZZ_HDRS) $(LIB)
 	@mkdir -p $$(dir $$@)
-	$(CC) $(CPPFLAGS) $(CFLAGS) $(LDFLAGS) -o $$@ $$< fuzz/replay_main.c $(LIB) $(LDLIBS)
+	$(CC) $(CPPFLAGS) $(CFLAGS) $(LDFLAGS) -o $$@ $$< fuzz/replay_main.c $(LIB) $(FUZZ_LDLIBS)
 endef
 $(foreach n,$(FUZZ_NAMES),$(eval $(call fuzz_plain_rules,$(n))))
 

@@ -25,10 +25,11 @@ for dir in fuzz/*/; do
     [ -f "fuzz/$name/$name.c" ] || continue
     # shellcheck disable=SC2086
     $CC $CFLAGS -std=c11 $INC "fuzz/$name/$name.c" -o "$OUT/$name" \
-        $LIB_FUZZING_ENGINE "$OUT/obj/libskidproof.a" -linih -lm
+        $LIB_FUZZING_ENGINE "$OUT/obj/libskidproof.a" -linih -lm -ldl
     if [ -d "fuzz/corpus/$name" ]; then
         (cd "fuzz/corpus/$name" && zip -q -r "$OUT/${name}_seed_corpus.zip" . ) || true
     fi
-    [ -f "fuzz/$name/$name.options" ] && cp "fuzz/$name/$name.options" "$OUT/"
-    [ -f "fuzz/dict/$name.dict" ] && cp "fuzz/dict/$name.dict" "$OUT/"
+    # if, not &&: a harness without a dictionary must not fail the build
+    if [ -f "fuzz/$name/$name.options" ]; then cp "fuzz/$name/$name.options" "$OUT/"; fi
+    if [ -f "fuzz/dict/$name.dict" ]; then cp "fuzz/dict/$name.dict" "$OUT/"; fi
 done

@@ -7,10 +7,13 @@
  * scenario_group_from_name, and the cross-field checks (abs_init,
  * plant_params_check, plant_init).
  *
- * The loader takes a path: each input is written (pwrite over one open
- * descriptor) to a per-process file in /dev/shm (tmpfs, else $TMPDIR or
- * /tmp), removed at exit. A memfd behind /proc/self/fd/N works too but
- * costs more per open.
+ * The loader takes a path and reads it with fopen/getline. Writing each
+ * input to a file first (tmpfs) spent about half of the run time in the
+ * kernel (ftruncate, pwrite, open, fstat, read, close), so the harness
+ * defines fopen: INPUT_PATH opens a read-only stream over the input bytes
+ * (fopencookie); any other path goes on to the C library's (or the
+ * sanitizer's) fopen. The loader's own code runs unchanged: getline, line
+ * counting, ferror, fclose.
  *
  * Oracle (scenario_ini.h, ini_loader.h, BRIEF "bad input"; aborts):
  *  - the result is 0 or -1;
@@ -30,8 +33,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <fcntl.h>
-#include <unistd.h>
+#include <dlfcn.h>
+#include <sys/types.h>
 
 #include "abs_unit.h"
 #include "plant.h"
@@ -45,43 +48,49 @@ static void fail(const char *what, const char *err)
     abort();
 }
 
-static int mem_fd = -1;
-static char mem_path[256];
+/* A path no file has: only the harness's fopen can open it. Its base name
+ * is what the loader makes the scenario name of when the input sets none. */
+#define INPUT_PATH "/nonexistent/skidproof-fuzz/scenario-input.ini"
 
-static void remove_input(void)
+static struct {
+    const uint8_t *data;
+    size_t size;
+    size_t pos;
+} input;
+
+static ssize_t input_read(void *cookie, char *buf, size_t len)
 {
-    (void)unlink(mem_path);
+    (void)cookie;
+    size_t n = input.size - input.pos;
+    if (n > len) {
+        n = len;
+    }
+    memcpy(buf, input.data + input.pos, n);
+    input.pos += n;
+    return (ssize_t)n;
 }
 
-static int open_input(const char *dir)
+static int input_close(void *cookie)
 {
-    (void)snprintf(mem_path, sizeof mem_path, "%s/skidproof-fuzz-%ld.ini", dir, (long)getpid());
-    mem_fd = open(mem_path, O_RDWR | O_CREAT | O_TRUNC, 0600);
-    return mem_fd;
+    (void)cookie;
+    return 0;
 }
 
-static int write_input(const uint8_t *data, size_t size)
+FILE *fopen(const char *restrict path, const char *restrict mode)
 {
-    if (mem_fd < 0) {
-        const char *tmp = getenv("TMPDIR");
-        if (open_input("/dev/shm") < 0 && open_input(tmp != NULL ? tmp : "/tmp") < 0) {
-            perror(mem_path);
+    static FILE *(*next_fopen)(const char *, const char *);
+    if (strcmp(path, INPUT_PATH) == 0 && strcmp(mode, "r") == 0) {
+        const cookie_io_functions_t io = {input_read, NULL, NULL, input_close};
+        input.pos = 0;
+        return fopencookie(&input, "r", io);
+    }
+    if (next_fopen == NULL) {
+        next_fopen = (FILE * (*)(const char *, const char *)) dlsym(RTLD_NEXT, "fopen");
+        if (next_fopen == NULL) {
             abort();
         }
-        (void)atexit(remove_input);
     }
-    if (ftruncate(mem_fd, 0) != 0) {
-        return -1;
-    }
-    size_t done = 0;
-    while (done < size) {
-        ssize_t w = pwrite(mem_fd, data + done, size - done, (off_t)done);
-        if (w <= 0) {
-            return -1;
-        }
-        done += (size_t)w;
-    }
-    return 0;
+    return next_fopen(path, mode);
 }
 
 static int terminated(const char *s, size_t cap)
@@ -127,12 +136,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     static scenario_file_t f;
     static char err[1024];
     static char err2[1024];
-    if (write_input(data, size) != 0) {
-        return 0;
-    }
+    input.data = data;
+    input.size = size;
     memset(err, 0x55, sizeof err);
     err[sizeof err - 1] = '\0';
-    const int rc = scenario_file_load(mem_path, &f, err, sizeof err);
+    const int rc = scenario_file_load(INPUT_PATH, &f, err, sizeof err);
     if (rc != 0 && rc != -1) {
         fail("scenario_file_load returned neither 0 nor -1", "");
     }
@@ -140,8 +148,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         if (!terminated(err, sizeof err) || err[0] == '\0' || err[0] == 0x55) {
             fail("error without a message", "");
         }
-        size_t n = strlen(mem_path);
-        if (strncmp(err, mem_path, n) != 0 || err[n] != ':') {
+        const size_t n = strlen(INPUT_PATH);
+        if (strncmp(err, INPUT_PATH, n) != 0 || err[n] != ':') {
             fail("error message does not start with the file name", err);
         }
     } else {
@@ -156,7 +164,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     memset(err2, 0x55, sizeof err2);
     err2[sizeof err2 - 1] = '\0';
-    const int rc2 = scenario_file_load(mem_path, &f, err2, sizeof err2);
+    const int rc2 = scenario_file_load(INPUT_PATH, &f, err2, sizeof err2);
     if (rc2 != rc || (rc == -1 && strcmp(err, err2) != 0)) {
         fail("a second load of the same bytes gave another result", err2);
     }
