@@ -132,21 +132,27 @@ run_bench() {
         local tmp=$work/$n.bench log=$work/$n.bench.log
         rm -rf "$tmp" && mkdir -p "$tmp" && cp "fuzz/corpus/$n"/* "$tmp/" 2>/dev/null
         local cmd; cmd="taskset -c 0 $bin_dir/$n $(fuzz_opts "$n" | tr '\n' ' ')-max_total_time=$secs -print_final_stats=1 -artifact_prefix=$work/ $tmp"
+        # CPU time too: the cores are shared, and exec per CPU second is the
+        # figure that does not depend on what else runs.
         # shellcheck disable=SC2086
-        $cmd > "$log" 2>&1
+        /usr/bin/time -f '%U %S' -o "$work/$n.time" $cmd > "$log" 2>&1
+        local cpu; cpu=$(awk '{printf "%.2f", $1 + $2}' "$work/$n.time")
         rows+=("$(jq -cn --arg h "$n" --argjson e "$(stat_of number_of_executed_units "$log")0" \
                  --argjson s "$(stat_of average_exec_per_sec "$log")0" --argjson t "$secs" \
-                 --arg cmd "$cmd" \
-                 '{harness:$h, seconds:$t, execs:($e/10|floor), exec_per_s:($s/10|floor), command:$cmd}')")
+                 --argjson cpu "$cpu" --arg cmd "$cmd" \
+                 '{harness:$h, seconds:$t, execs:($e/10|floor), exec_per_s:($s/10|floor),
+                   cpu_seconds:$cpu, exec_per_cpu_s:(if $cpu > 0 then ($e/10/$cpu|floor) else null end),
+                   command:$cmd}')")
         rm -rf "$tmp"
     done
     printf '%s\n' "${rows[@]}" | jq -s --arg clang "$clang_version" --arg date "$(date -u +%FT%TZ)" \
         --arg build "$build" --arg bin "$bin_dir" \
         '{date:$date, clang:$clang, build:$build, binaries:$bin,
-          load_average:"'"$(cut -d' ' -f1-3 /proc/loadavg)"'", note:"one core (taskset -c 0), committed corpus as the start (a copy), no inputs kept; the cores may be shared (see load_average); targets abs_step >= 100000, scenario_ini >= 20000 exec/s",
+          load_average:"'"$(cut -d' ' -f1-3 /proc/loadavg)"'", note:"one core (taskset -c 0), committed corpus as the start (a copy), no inputs kept; the cores may be shared (see load_average): exec_per_s is wall-clock (libFuzzer), exec_per_cpu_s per CPU second of the fuzzer process; targets abs_step >= 100000, scenario_ini >= 20000 exec/s",
           harnesses:.}' > "$out"
     echo "bench-fuzz ($out); build $build; load average $(cut -d' ' -f1-3 /proc/loadavg):"
-    jq -r '["harness","seconds","execs","exec/s"], (.harnesses[] | [.harness,.seconds,.execs,.exec_per_s]) | @tsv' \
+    jq -r '["harness","seconds","execs","exec/s","cpu_s","exec/cpu_s"],
+           (.harnesses[] | [.harness,.seconds,.execs,.exec_per_s,.cpu_seconds,.exec_per_cpu_s]) | @tsv' \
         "$out" | column -t
     jq -r '.harnesses[] | "  \(.harness): \(.command)"' "$out"
 }
