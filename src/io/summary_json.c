@@ -41,6 +41,7 @@ int summary_json_write(FILE *fp, const scenario_file_t *f, const char *source_pa
     json_key_double(&w, "stop_time_s", s->stop_time_s);
     json_key_double(&w, "ideal_stop_distance_m", s->ideal_stop_distance_m);
     json_key_double(&w, "antiskid_efficiency", s->antiskid_efficiency);
+    json_key_double(&w, "friction_utilisation", s->friction_utilisation);
     json_key_double(&w, "max_slip_after_spinup", s->max_slip_after_spinup);
     json_key_double(&w, "locked_wheel_time_s", s->locked_wheel_time_s);
     json_key_bool(&w, "wheels_locked", s->wheels_locked);

@@ -42,11 +42,23 @@ void metrics_step(metrics_t *m, const sim_config_t *cfg, const plant_state_t *be
     }
     if (loaded && fast && pedal > 0.0) {
         m->friction_impulse_ns += aux->main_friction_n * dt_s;
-        m->available_impulse_ns += aux->mu_peak_available * aux->main_normal_n * dt_s;
+        const double peak_n = aux->mu_peak_available * aux->main_normal_n;
+        m->peak_impulse_ns += peak_n * dt_s;
+        /* the brake caps what the unit can obtain, but the wheel's own inertia
+         * (spin-up) can add friction beyond the brake torque: never count less
+         * than was obtained, never more than the peak */
+        const double friction_n = aux->main_friction_n;
+        const double reachable_n = friction_n > m->brake_force_cap_n ? friction_n : m->brake_force_cap_n;
+        m->available_impulse_ns += (peak_n < reachable_n ? peak_n : reachable_n) * dt_s;
     }
 }
 
 double metrics_efficiency(const metrics_t *m)
 {
     return m->available_impulse_ns > 0.0 ? m->friction_impulse_ns / m->available_impulse_ns : 0.0;
+}
+
+double metrics_friction_utilisation(const metrics_t *m)
+{
+    return m->peak_impulse_ns > 0.0 ? m->friction_impulse_ns / m->peak_impulse_ns : 0.0;
 }

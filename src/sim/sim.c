@@ -190,6 +190,7 @@ static int setup(sim_run_ctx_t *c, const scenario_t *sc, char *err, size_t len)
     }
     hwio_init(&c->hw, &c->plant);
     metrics_init(&c->met);
+    c->met.brake_force_cap_n = sc->plant.brake.torque_capacity_nm / sc->plant.main_wheel.radius_m;
     return SIM_OK;
 }
 
@@ -204,6 +205,7 @@ static void summarise(const sim_run_ctx_t *c, int stopped, double stop_x, double
     out->stop_time_s = m->touched_down ? stop_t - m->td_time_s : 0.0;
     out->ideal_stop_distance_m = sc->abs_unit == SIM_ABS_IDEAL ? out->stop_distance_m : NAN;
     out->antiskid_efficiency = metrics_efficiency(m);
+    out->friction_utilisation = metrics_friction_utilisation(m);
     out->max_slip_after_spinup = m->max_slip_after_spinup;
     out->locked_wheel_time_s = m->locked_time_s;
     out->wheels_locked = m->locked_time_s > sc->sim.locked_min_time_s;

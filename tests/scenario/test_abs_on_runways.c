@@ -3,12 +3,12 @@
  * (abs_unit = on) on the four reference runways, scenario files loaded as
  * `skidproof campaign` loads them:
  *  - no wheel lock on any runway (SR-05 in closed loop);
- *  - antiskid efficiency >= 0.90 where the brake is not torque-limited
- *    (mu_max 0.6 / 0.4 / 0.2);
- *  - on the dry runway (mu_max 0.8) the brake saturates at supply pressure
- *    below about 45 m/s, so even the ideal oracle reaches only about 0.92
- *    there; the unit must stay within 0.06 of the ideal's efficiency and stop
- *    within 6 % of the ideal distance.
+ *  - antiskid efficiency >= 0.90 on every runway (efficiency counts the
+ *    friction the brake can reach: on the dry runway the brake saturates at
+ *    supply pressure below about 45 m/s, src/sim/metrics.h);
+ *  - on the dry runway the unit also stops within 6 % of the ideal distance,
+ *    and its friction utilisation (brake limit ignored) stays within 0.06 of
+ *    the ideal oracle's.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -62,11 +62,10 @@ static void test_SR_05_abs_on_dry_no_lock_near_ideal(void **state)
     sim_summary_t on, ideal;
     run("dry", "on", &on);
     run("dry", "ideal", &ideal);
-    assert_int_equal(on.stopped, 1);
-    assert_false(on.wheels_locked);
-    if (on.antiskid_efficiency < ideal.antiskid_efficiency - 0.06) {
-        fail_msg("dry: efficiency %.3f vs ideal %.3f", on.antiskid_efficiency,
-                 ideal.antiskid_efficiency);
+    check_modulating_runway("dry");
+    if (on.friction_utilisation < ideal.friction_utilisation - 0.06) {
+        fail_msg("dry: friction utilisation %.3f vs ideal %.3f", on.friction_utilisation,
+                 ideal.friction_utilisation);
     }
     if (on.stop_distance_m > 1.06 * ideal.stop_distance_m) {
         fail_msg("dry: %.1f m vs ideal %.1f m", on.stop_distance_m, ideal.stop_distance_m);
