@@ -42,20 +42,30 @@
       0 <= s->wheel_mmps <= ABS_SPEED_MAX && 0 <= s->nose_mmps <= ABS_SPEED_MAX &&
       0 <= s->ref_mmps <= ABS_SPEED_MAX;
 
-    // the state invariant abs_step preserves
-    predicate abs_state_ok(abs_state_t *s) =
-      s->initialized == 1 &&
+    // sensor scaling derived at init: the 32-bit step arithmetic stays in range
+    predicate abs_scaling_ok(abs_state_t *s) =
       4 <= s->window <= ABS_WINDOW_MAX &&
       1 <= s->wheel_max_pulses <= 4096 && 1 <= s->nose_max_pulses <= 4096 &&
-      1 <= s->wheel_scale_q8 <= 0xFFFFFF && 1 <= s->nose_scale_q8 <= 0xFFFFFF &&
-      1 <= s->wheel_decel_k <= 2147483647 &&
-      (s->window * s->wheel_max_pulses * s->wheel_scale_q8) / 256 <= ABS_SPEED_MAX &&
-      (s->window * s->nose_max_pulses * s->nose_scale_q8) / 256 <= ABS_SPEED_MAX &&
-      s->window * s->wheel_max_pulses * s->wheel_decel_k <= 2147483647 &&
+      s->wheel_sum_max == s->window * s->wheel_max_pulses &&
+      s->nose_sum_max == s->window * s->nose_max_pulses &&
+      s->wheel_sum_max <= ABS_WINDOW_MAX * 4096 && s->nose_sum_max <= ABS_WINDOW_MAX * 4096 &&
+      s->wheel_scale_q8 <= 0xFFFFFF && s->nose_scale_q8 <= 0xFFFFFF &&
+      s->wheel_decel_k <= 2147483647 &&
+      s->wheel_sum_max * s->wheel_scale_q8 < 256 * (ABS_SPEED_MAX + 1) &&
+      s->nose_sum_max * s->nose_scale_q8 < 256 * (ABS_SPEED_MAX + 1) &&
+      s->wheel_sum_max * s->wheel_decel_k <= 2147483647;
+
+    // rates, pressure scale and ramp derived at init
+    predicate abs_rates_ok(abs_state_t *s) =
       1 <= s->ref_ramp_mmps <= 1000 &&
       s->press_scale_q12 <= 65600 &&
       1 <= s->drop_q8 <= ABS_CMD_Q8_MAX && 1 <= s->release_q8 <= ABS_CMD_Q8_MAX &&
-      1 <= s->reapply_q8 <= ABS_CMD_Q8_MAX && 1 <= s->apply_q8 <= ABS_CMD_Q8_MAX &&
+      1 <= s->reapply_q8 <= ABS_CMD_Q8_MAX && 1 <= s->apply_q8 <= ABS_CMD_Q8_MAX;
+
+    // the state invariant abs_step preserves
+    predicate abs_state_ok(abs_state_t *s) =
+      s->initialized == 1 &&
+      abs_scaling_ok(s) && abs_rates_ok(s) &&
       s->head < ABS_RING_SIZE &&
       s->last_wheel_pulses <= s->wheel_max_pulses &&
       abs_ring_ok(s) && abs_speeds_ok(s) &&

@@ -1,5 +1,6 @@
 /* abs_init.c -- parameter validation (SR-11) and the derived per-period
  * constants of the anti-skid unit. Contract of abs_init: abs_unit.h. */
+#include "abs_defensive.h"
 #include "abs_unit.h"
 
 #define TWO_PI_E6 6283185ull /* 2 pi * 1e6, for integer scale derivation */
@@ -158,10 +159,13 @@ static uint64_t decel_k(uint64_t ppr, uint64_t r_mm, uint64_t n, uint64_t t_us)
     return (num * US_PER_S) / den;
 }
 
-/* Pressure ADC count -> DAC count, Q12. */
+/* Pressure ADC count -> DAC count, Q12; at most 4 x 4095 x 4096 / 1023 < 65585
+ * because the transducer span is at most 4 x the supply (abs_io_ok). */
 /*@ requires 1000 <= fs_kpa <= 65535 && 1000 <= supply_kpa <= 65535;
+    requires fs_kpa <= 4 * supply_kpa;
     assigns \nothing;
     ensures \result == (fs_kpa * ABS_DAC_MAX * 4096) / (ABS_ADC_MAX * supply_kpa);
+    ensures \result <= 65600;
 */
 static uint64_t press_scale(uint64_t fs_kpa, uint64_t supply_kpa)
 {
@@ -169,66 +173,59 @@ static uint64_t press_scale(uint64_t fs_kpa, uint64_t supply_kpa)
     const uint64_t num = fs_kpa * ABS_DAC_MAX;
     //@ assert num * 4096 <= 65535 * ABS_DAC_MAX * 4096;
     //@ assert ABS_ADC_MAX * supply_kpa >= 1;
+    //@ assert num * 4096 < 65585 * (ABS_ADC_MAX * supply_kpa);
+    //@ assert ((num * 4096) / (ABS_ADC_MAX * supply_kpa)) * (ABS_ADC_MAX * supply_kpa) <= num * 4096;
     return (num * 4096u) / ((uint64_t)ABS_ADC_MAX * supply_kpa);
 }
 
-/* Whether the derived constants keep the 32-bit step arithmetic in range
- * (the scaling part of abs_state_ok). */
-/*@ requires 4 <= n <= 32;
+/* Whether the derived sensor constants keep the 32-bit step arithmetic in
+ * range (abs_scaling_ok). Only the pulse limits and the 24-bit speed scales
+ * can fail for valid parameters; the products and the deceleration constant
+ * then always fit (exhaustive check of the parameter corners,
+ * docs/controller.md "scaling"), but WP proves the step from these bounds,
+ * so they are checked, as defensive code the valid parameters never reach. */
+/*@ requires 4 <= n <= 32 && 1 <= wmax <= 20000 && 1 <= nmax <= 20000;
+    requires wscale <= TWO_PI_E6 * 2000 * 256 + 1 && nscale <= TWO_PI_E6 * 2000 * 256 + 1;
     assigns \nothing;
     ensures \result <= 1;
     ensures \result == 1 <==>
-      (wmax <= 4096 && nmax <= 4096 && 1 <= wscale <= 0xFFFFFF && 1 <= nscale <= 0xFFFFFF &&
-       1 <= dk <= 2147483647 && (n * wmax * wscale) / 256 <= ABS_SPEED_MAX &&
-       (n * nmax * nscale) / 256 <= ABS_SPEED_MAX && n * wmax * dk <= 2147483647 &&
-       pscale <= 65600);
+      (1 <= wmax <= 4096 && 1 <= nmax <= 4096 && wscale <= 0xFFFFFF && nscale <= 0xFFFFFF &&
+       dk <= 2147483647 && n * wmax * wscale < 256 * (ABS_SPEED_MAX + 1) &&
+       n * nmax * nscale < 256 * (ABS_SPEED_MAX + 1) && n * wmax * dk <= 2147483647);
 */
 static int scaling_fits(uint64_t n, uint64_t wmax, uint64_t nmax, uint64_t wscale,
-                        uint64_t nscale, uint64_t dk, uint64_t pscale)
+                        uint64_t nscale, uint64_t dk)
 {
-    if (wmax > 4096u || nmax > 4096u || wscale < 1u || nscale < 1u || wscale > 0xFFFFFFu ||
-        nscale > 0xFFFFFFu || dk < 1u || dk > 2147483647u || pscale > 65600u) {
+    if (wmax > 4096u || nmax > 4096u || wscale > 0xFFFFFFu || nscale > 0xFFFFFFu) {
         return 0;
     }
     //@ assert n * wmax <= 32 * 4096 && n * nmax <= 32 * 4096;
     const uint64_t nw = n * wmax;
     const uint64_t nn = n * nmax;
-    //@ assert nw * wscale <= 32 * 4096 * 0xFFFFFF;
-    //@ assert nn * nscale <= 32 * 4096 * 0xFFFFFF;
+    //@ assert nw * wscale <= 32 * 4096 * 0xFFFFFF && nn * nscale <= 32 * 4096 * 0xFFFFFF;
+    /* NEVER: dk <= 3.3e7 and the products <= 2^29 - 1 whenever the scales are 24-bit */
+    if (NEVER(dk > 2147483647u || nw * wscale >= 256u * (ABS_SPEED_MAX + 1u) ||
+              nn * nscale >= 256u * (ABS_SPEED_MAX + 1u))) {
+        return 0;
+    }
     //@ assert nw * dk <= 32 * 4096 * 2147483647;
-    if ((nw * wscale) / 256u > ABS_SPEED_MAX || (nn * nscale) / 256u > ABS_SPEED_MAX ||
-        nw * dk > 2147483647u) {
+    if (NEVER(nw * dk > 2147483647u)) {
         return 0;
     }
     return 1;
 }
 
-/*@ predicate abs_scaling_ok(abs_state_t *s) =
-      4 <= s->window <= ABS_WINDOW_MAX &&
-      1 <= s->wheel_max_pulses <= 4096 && 1 <= s->nose_max_pulses <= 4096 &&
-      1 <= s->wheel_scale_q8 <= 0xFFFFFF && 1 <= s->nose_scale_q8 <= 0xFFFFFF &&
-      1 <= s->wheel_decel_k <= 2147483647 &&
-      (s->window * s->wheel_max_pulses * s->wheel_scale_q8) / 256 <= ABS_SPEED_MAX &&
-      (s->window * s->nose_max_pulses * s->nose_scale_q8) / 256 <= ABS_SPEED_MAX &&
-      s->window * s->wheel_max_pulses * s->wheel_decel_k <= 2147483647 &&
-      1 <= s->ref_ramp_mmps <= 1000 &&
-      s->press_scale_q12 <= 65600 &&
-      1 <= s->drop_q8 <= ABS_CMD_Q8_MAX && 1 <= s->release_q8 <= ABS_CMD_Q8_MAX &&
-      1 <= s->reapply_q8 <= ABS_CMD_Q8_MAX && 1 <= s->apply_q8 <= ABS_CMD_Q8_MAX;
-*/
-
-/* Derives the per-period constants of valid parameters into *s.
+/* Derives the sensor scaling of valid parameters into *s: pulse limits,
+ * window sums, speed scales and the deceleration constant.
  * ABS_PARAM_SCALING if they do not fit the step's 32-bit arithmetic. */
 /*@ requires \valid(s) && \valid_read(p) && \separated(s, p);
     requires abs_params_ok(p);
-    assigns s->window, s->wheel_max_pulses, s->nose_max_pulses, s->wheel_scale_q8,
-            s->nose_scale_q8, s->wheel_decel_k, s->ref_ramp_mmps, s->press_scale_q12,
-            s->drop_q8, s->release_q8, s->reapply_q8, s->apply_q8, s->spinup_periods,
-            s->hold_periods;
+    assigns s->window, s->wheel_max_pulses, s->nose_max_pulses, s->wheel_sum_max,
+            s->nose_sum_max, s->wheel_scale_q8, s->nose_scale_q8, s->wheel_decel_k;
     ensures \result == ABS_PARAM_OK || \result == ABS_PARAM_SCALING;
     ensures \result == ABS_PARAM_OK ==> abs_scaling_ok(s);
 */
-static int derive_constants(abs_state_t *s, const abs_params_t *p)
+static int derive_scaling(abs_state_t *s, const abs_params_t *p)
 {
     /* derivation in 64-bit (init runs once; the step is 32-bit only) */
     const uint64_t t = p->io.period_us;
@@ -240,30 +237,67 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
     const uint64_t wscale = speed_scale_q8(p->io.wheel_pulses_per_rev, p->io.wheel_radius_mm, n, t);
     const uint64_t nscale = speed_scale_q8(p->io.nose_pulses_per_rev, p->io.nose_radius_mm, n, t);
     const uint64_t dk = decel_k(p->io.wheel_pulses_per_rev, p->io.wheel_radius_mm, n, t);
-    const uint64_t pscale = press_scale(p->io.pressure_full_scale_kpa, p->io.supply_kpa);
-    if (scaling_fits(n, wmax, nmax, wscale, nscale, dk, pscale) == 0) {
+    if (scaling_fits(n, wmax, nmax, wscale, nscale, dk) == 0) {
         return ABS_PARAM_SCALING;
     }
+    //@ assert n * wmax <= 32 * 4096 && n * nmax <= 32 * 4096;
+    const uint64_t wsum = n * wmax;
+    const uint64_t nsum = n * nmax;
+    //@ assert wsum * wscale < 256 * (ABS_SPEED_MAX + 1) && nsum * nscale < 256 * (ABS_SPEED_MAX + 1);
+    //@ assert wsum * dk <= 2147483647;
     s->window = (uint16_t)n;
     s->wheel_max_pulses = (uint16_t)wmax;
     s->nose_max_pulses = (uint16_t)nmax;
+    s->wheel_sum_max = (uint32_t)wsum;
+    s->nose_sum_max = (uint32_t)nsum;
     s->wheel_scale_q8 = (uint32_t)wscale;
     s->nose_scale_q8 = (uint32_t)nscale;
     s->wheel_decel_k = (uint32_t)dk;
-    //@ assert (uint64_t)p->ref_decel_limit_mmps2 * t <= 30000 * 10000;
-    const uint64_t ramp = ((uint64_t)p->ref_decel_limit_mmps2 * t + US_PER_S / 2u) / US_PER_S;
-    //@ assert ramp <= 301;
-    s->ref_ramp_mmps = (uint32_t)(ramp < 1u ? 1u : ramp);
-    s->press_scale_q12 = (uint32_t)pscale;
+    return ABS_PARAM_OK;
+}
+
+/* Whole control periods in ms milliseconds (rounded down). */
+/*@ requires ms <= 10000 && 500 <= t_us <= 10000;
+    assigns \nothing;
+    ensures \result == (ms * 1000) / t_us && \result <= 20000;
+*/
+static uint32_t periods_of_ms(uint32_t ms, uint32_t t_us)
+{
+    const uint32_t us = ms * 1000u;
+    //@ assert (us / t_us) * t_us <= us <= 10000000;
+    //@ assert (us / t_us) * 500 <= (us / t_us) * t_us;
+    return us / t_us;
+}
+
+/* Reference fall per period, mm/s: decel * period, rounded. */
+/*@ requires 1000 <= decel_mmps2 <= 30000 && 500 <= t_us <= 10000;
+    assigns \nothing;
+    ensures 1 <= \result <= 300;
+*/
+static uint32_t ramp_per_period(uint32_t decel_mmps2, uint32_t t_us)
+{
+    //@ assert 500000 <= decel_mmps2 * t_us <= 300000000;
+    return (decel_mmps2 * t_us + (uint32_t)(US_PER_S / 2u)) / (uint32_t)US_PER_S;
+}
+
+/* Derives the per-period rates, the pressure scale and the period counts. */
+/*@ requires \valid(s) && \valid_read(p) && \separated(s, p);
+    requires abs_params_ok(p);
+    assigns s->ref_ramp_mmps, s->press_scale_q12, s->drop_q8, s->release_q8, s->reapply_q8,
+            s->apply_q8, s->spinup_periods, s->hold_periods;
+    ensures abs_rates_ok(s);
+*/
+static void derive_rates(abs_state_t *s, const abs_params_t *p)
+{
+    const uint64_t t = p->io.period_us;
+    s->ref_ramp_mmps = ramp_per_period(p->ref_decel_limit_mmps2, p->io.period_us);
+    s->press_scale_q12 = (uint32_t)press_scale(p->io.pressure_full_scale_kpa, p->io.supply_kpa);
     s->drop_q8 = (uint32_t)rate_q8(p->drop_rate_kpa_per_s, t, p->io.supply_kpa);
     s->release_q8 = (uint32_t)rate_q8(p->release_rate_kpa_per_s, t, p->io.supply_kpa);
     s->reapply_q8 = (uint32_t)rate_q8(p->reapply_rate_kpa_per_s, t, p->io.supply_kpa);
     s->apply_q8 = (uint32_t)rate_q8(p->apply_rate_kpa_per_s, t, p->io.supply_kpa);
-    //@ assert ((uint64_t)p->spinup_timeout_ms * 1000u) / t <= 20000;
-    s->spinup_periods = (uint16_t)(((uint64_t)p->spinup_timeout_ms * 1000u) / t);
-    //@ assert ((uint64_t)p->hold_ms * 1000u) / t <= 2000;
-    s->hold_periods = (uint16_t)(((uint64_t)p->hold_ms * 1000u) / t);
-    return ABS_PARAM_OK;
+    s->spinup_periods = (uint16_t)periods_of_ms(p->spinup_timeout_ms, p->io.period_us);
+    s->hold_periods = (uint16_t)periods_of_ms(p->hold_ms, p->io.period_us);
 }
 
 /* Empty speed rings and the touchdown state of the situation logic. */
@@ -313,26 +347,39 @@ static void reset_dynamic(abs_state_t *s)
     s->situation = ABS_SIT_AIRBORNE;
 }
 
-int abs_init(abs_state_t *s, const abs_params_t *p)
+/* SR-11: "invalid parameters are refused at init". */
+/*@ requires \valid_read(p);
+    assigns \nothing;
+    ensures 0 <= \result < ABS_PARAM_COUNT && \result != ABS_PARAM_SCALING;
+    ensures SR_11_checked: \result == ABS_PARAM_OK <==> abs_params_ok(p);
+*/
+static int check_params(const abs_params_t *p)
 {
-    s->initialized = 0u;
-    int rc = check_io(&p->io);
+    const int rc = check_io(&p->io);
     if (rc != ABS_PARAM_OK) {
         return rc;
     }
-    rc = check_thresholds(p);
-    if (rc != ABS_PARAM_OK) {
-        return rc;
-    }
-    //@ assert SR_11_checked: abs_params_ok(p);
-    rc = derive_constants(s, p);
-    if (rc != ABS_PARAM_OK) {
-        return rc;
-    }
-    reset_dynamic(s);
-    //@ assert abs_scaling_ok(s);
-    //@ assert abs_ring_ok(s);
-    s->initialized = 1u;
-    return ABS_PARAM_OK;
+    return check_thresholds(p);
 }
 
+int abs_init(abs_state_t *s, const abs_params_t *p)
+{
+    const int rc = check_params(p);
+    if (rc != ABS_PARAM_OK) {
+        s->initialized = 0u;
+        return rc;
+    }
+    /* built in a local and copied out whole: *s changes only once, and only
+     * to a valid state (the proofs then need no frame reasoning about p) */
+    abs_state_t k;
+    if (derive_scaling(&k, p) != ABS_PARAM_OK) {
+        s->initialized = 0u;
+        return ABS_PARAM_SCALING;
+    }
+    derive_rates(&k, p);
+    reset_dynamic(&k);
+    //@ assert abs_scaling_ok(&k) && abs_rates_ok(&k) && abs_ring_ok(&k);
+    k.initialized = 1u;
+    *s = k;
+    return ABS_PARAM_OK;
+}

@@ -72,6 +72,31 @@ static void validate_inputs(const abs_frame_t *in, uint16_t wheel_max, uint16_t 
     v->faults = faults;
 }
 
+/* Windowed speed of a pulse sum: sum * scale / 256. The monotonicity step
+ * (sum <= sum_max) sits on its own so that the provers see only it. */
+/*@ requires sum <= sum_max && sum_max * scale_q8 < 256 * (ABS_SPEED_MAX + 1);
+    assigns \nothing;
+    ensures \result == (sum * scale_q8) / 256 && 0 <= \result <= ABS_SPEED_MAX;
+*/
+static int32_t windowed_speed(uint32_t sum, uint32_t sum_max, uint32_t scale_q8)
+{
+    (void)sum_max; /* only states the bound the contract needs */
+    //@ assert sum * scale_q8 <= sum_max * scale_q8;
+    return (int32_t)((sum * scale_q8) / 256u);
+}
+
+/* Deceleration of a pulse difference |diff| <= sum_max: diff * k. */
+/*@ requires -sum_max <= diff <= sum_max && sum_max * k <= 2147483647 && k <= 2147483647;
+    assigns \nothing;
+    ensures \result == diff * k && -(sum_max * k) <= \result <= sum_max * k;
+*/
+static int32_t window_decel(int32_t diff, uint32_t sum_max, uint32_t k)
+{
+    (void)sum_max; /* only states the bound the contract needs */
+    //@ assert -(sum_max * k) <= diff * k <= sum_max * k;
+    return diff * (int32_t)k;
+}
+
 /* Push one count per sensor and recompute the windowed speeds (sum over the
  * last N periods) and the deceleration (difference to the previous window). */
 /*@ requires \valid(s) && abs_state_ok(s);
@@ -88,13 +113,13 @@ static void update_speeds(abs_state_t *s, uint16_t wheel_pulses, uint16_t nose_p
     s->nose_ring[head] = nose_pulses;
     //@ assert abs_ring_ok(s);
     const uint32_t n = s->window;
-    //@ ghost const integer wmax = s->wheel_max_pulses;
-    //@ ghost const integer nmax = s->nose_max_pulses;
     uint32_t wheel_new = 0u;
     uint32_t wheel_old = 0u;
     uint32_t nose_new = 0u;
     /*@ loop invariant 0 <= i <= n;
-        loop invariant wheel_new <= i * wmax && wheel_old <= i * wmax && nose_new <= i * nmax;
+        loop invariant wheel_new <= i * s->wheel_max_pulses && wheel_old <= i * s->wheel_max_pulses;
+        loop invariant nose_new <= i * s->nose_max_pulses;
+        loop invariant wheel_new <= i * 4096 && wheel_old <= i * 4096 && nose_new <= i * 4096;
         loop assigns i, wheel_new, wheel_old, nose_new;
         loop variant n - i;
     */
@@ -105,120 +130,72 @@ static void update_speeds(abs_state_t *s, uint16_t wheel_pulses, uint16_t nose_p
         wheel_old += s->wheel_ring[k_old];
         nose_new += s->nose_ring[k_new];
     }
-    //@ assert wheel_new * s->wheel_scale_q8 <= (n * wmax) * s->wheel_scale_q8;
-    //@ assert nose_new * s->nose_scale_q8 <= (n * nmax) * s->nose_scale_q8;
-    //@ assert (wheel_new * s->wheel_scale_q8) / 256 <= ((n * wmax) * s->wheel_scale_q8) / 256;
-    //@ assert (nose_new * s->nose_scale_q8) / 256 <= ((n * nmax) * s->nose_scale_q8) / 256;
-    s->wheel_mmps = (int32_t)((wheel_new * s->wheel_scale_q8) / 256u);
-    s->nose_mmps = (int32_t)((nose_new * s->nose_scale_q8) / 256u);
-    const int32_t diff = (int32_t)wheel_old - (int32_t)wheel_new;
-    //@ assert -(n * wmax) <= diff <= n * wmax;
-    //@ assert diff * s->wheel_decel_k <= (n * wmax) * s->wheel_decel_k;
-    //@ assert -((n * wmax) * s->wheel_decel_k) <= diff * s->wheel_decel_k;
-    s->decel_mmps2 = diff * (int32_t)s->wheel_decel_k;
+    s->wheel_mmps = windowed_speed(wheel_new, s->wheel_sum_max, s->wheel_scale_q8);
+    s->nose_mmps = windowed_speed(nose_new, s->nose_sum_max, s->nose_scale_q8);
+    s->decel_mmps2 = window_decel((int32_t)wheel_old - (int32_t)wheel_new, s->wheel_sum_max,
+                                  s->wheel_decel_k);
 }
 
 /* Reference speed: the nose-wheel speed when valid, never below the
  * filtered wheel speed nor below a deceleration-limited ramp from the last
  * reference (before de-rotation the nose wheel does not turn; a failed
  * sensor reads nothing). */
-/*@ requires \valid_read(s) && abs_state_ok(s) && nose_valid <= 1;
+/*@ requires 0 <= last_ref <= ABS_SPEED_MAX && 1 <= ramp_mmps <= 1000;
+    requires 0 <= wheel <= ABS_SPEED_MAX && 0 <= nose <= ABS_SPEED_MAX && nose_valid <= 1;
     assigns \nothing;
     ensures 0 <= \result <= ABS_SPEED_MAX;
-    ensures \result >= s->wheel_mmps;
-    ensures \result >= s->ref_mmps - s->ref_ramp_mmps;
-    ensures nose_valid == 1 ==> \result >= s->nose_mmps;
+    ensures \result >= wheel && \result >= last_ref - ramp_mmps;
+    ensures nose_valid == 1 ==> \result >= nose;
 */
-static int32_t reference_speed(const abs_state_t *s, uint8_t nose_valid)
+static int32_t reference_speed(int32_t last_ref, uint32_t ramp_mmps, int32_t wheel, int32_t nose,
+                               uint8_t nose_valid)
 {
-    const int32_t ramp = s->ref_mmps - (int32_t)s->ref_ramp_mmps;
-    int32_t ref = s->wheel_mmps;
+    const int32_t ramp = last_ref - (int32_t)ramp_mmps;
+    int32_t ref = wheel;
     if (ramp > ref) {
         ref = ramp;
     }
-    if (nose_valid != 0u && s->nose_mmps > ref) {
-        ref = s->nose_mmps;
+    if (nose_valid != 0u && nose > ref) {
+        ref = nose;
     }
     return ref;
 }
 
-/* Touchdown protection (1E, 2E): the spin-up latch is cleared while airborne
- * and set once the wheel is up to speed or the spin-up time has run out. */
-/*@ requires \valid(s) && \valid_read(p) && \separated(s, p);
-    requires wow <= 1 && s->spun_up <= 1;
-    requires 0 <= wheel <= ABS_SPEED_MAX && 0 <= ref <= ABS_SPEED_MAX;
-    requires p->spinup_ratio_q10 <= 1024 && p->spinup_speed_mmps <= 60000;
-    assigns s->wow, s->since_wow, s->spun_up;
-    ensures s->wow == wow && s->spun_up <= 1;
-    ensures wow == 0 ==> s->spun_up == 0 && s->since_wow == 0;
-    ensures wow == 1 && \old(s->spun_up) == 1 ==> s->spun_up == 1;
-    ensures wow == 1 ==> s->since_wow == (\old(s->since_wow) < 65535 ? \old(s->since_wow) + 1 : 65535);
+/* Periods since weight on wheels, saturating (0 while airborne). */
+/*@ requires wow <= 1;
+    assigns \nothing;
+    ensures wow == 0 ==> \result == 0;
+    ensures wow == 1 ==> \result == (since < 65535 ? since + 1 : 65535);
 */
-static void update_spinup(abs_state_t *s, const abs_params_t *p, uint8_t wow, int32_t wheel,
-                          int32_t ref)
+static uint16_t next_since_wow(uint8_t wow, uint16_t since)
 {
-    s->wow = wow;
     if (wow == 0u) {
-        s->since_wow = 0u;
-        s->spun_up = 0u;
-        return;
+        return 0u;
     }
-    if (s->since_wow < UINT16_MAX) {
-        s->since_wow++;
-    }
-    if ((wheel >= (int32_t)p->spinup_speed_mmps &&
-         wheel * 1024 >= (int32_t)p->spinup_ratio_q10 * ref) ||
-        s->since_wow >= s->spinup_periods) {
-        s->spun_up = 1u;
-    }
+    return (since < UINT16_MAX) ? (uint16_t)(since + 1u) : since;
 }
 
-/* Skid and lock flags with their hysteresis bands (SR-05, SR-07); outside
- * modulation every flag and the recovery bookkeeping are reset. */
-/*@ requires \valid(s) && \valid_read(p) && \separated(s, p);
-    requires abs_params_ok(p) && modulating <= 1;
-    requires s->lock_flag <= 1 && s->decel_flag <= 1 && s->slip_flag <= 1;
-    requires 0 <= s->wheel_mmps <= ABS_SPEED_MAX && 0 <= s->ref_mmps <= ABS_SPEED_MAX;
-    assigns s->lock_flag, s->decel_flag, s->slip_flag, s->recovering, s->hold_left;
-    ensures s->lock_flag <= 1 && s->decel_flag <= 1 && s->slip_flag <= 1;
-    behavior modulating:
-      assumes modulating == 1;
-      ensures s->recovering == \old(s->recovering) && s->hold_left == \old(s->hold_left);
-      ensures SR_05_lock_set: s->ref_mmps >= p->lock_min_speed_mmps &&
-              s->wheel_mmps * 1024 < p->lock_enter_ratio_q10 * s->ref_mmps ==> s->lock_flag == 1;
-      ensures SR_07_decel_set: \old(s->decel_flag) == 0 && s->decel_flag == 1 ==>
-              s->decel_mmps2 >= p->decel_enter_mmps2;
-      ensures SR_07_decel_clear: \old(s->decel_flag) == 1 && s->decel_flag == 0 ==>
-              s->decel_mmps2 < p->decel_exit_mmps2;
-      ensures SR_07_slip_set: \old(s->slip_flag) == 0 && s->slip_flag == 1 ==>
-              abs_slip(s->ref_mmps, s->wheel_mmps) >= p->slip_enter_q10;
-      ensures SR_07_slip_clear: \old(s->slip_flag) == 1 && s->slip_flag == 0 ==>
-              abs_slip(s->ref_mmps, s->wheel_mmps) < p->slip_exit_q10;
-    behavior idle:
-      assumes modulating == 0;
-      ensures s->lock_flag == 0 && s->decel_flag == 0 && s->slip_flag == 0;
-      ensures s->recovering == 0 && s->hold_left == 0;
-    complete behaviors;
-    disjoint behaviors;
+/* Touchdown protection (1E, 2E): the spin-up latch is cleared while airborne
+ * and set once the wheel is up to speed or the spin-up time has run out. */
+/*@ requires wow <= 1 && spun_up <= 1;
+    requires 0 <= wheel <= ABS_SPEED_MAX && 0 <= ref <= ABS_SPEED_MAX;
+    requires ratio_q10 <= 1024 && speed_mmps <= 60000;
+    assigns \nothing;
+    ensures \result <= 1;
+    ensures wow == 0 ==> \result == 0;
+    ensures wow == 1 && spun_up == 1 ==> \result == 1;
 */
-static void update_flags(abs_state_t *s, const abs_params_t *p, uint8_t modulating)
+static uint8_t spinup_latch(uint8_t wow, uint8_t spun_up, uint16_t since, uint16_t timeout_periods,
+                            int32_t wheel, int32_t ref, uint32_t speed_mmps, uint16_t ratio_q10)
 {
-    if (modulating == 0u) {
-        s->lock_flag = 0u;
-        s->decel_flag = 0u;
-        s->slip_flag = 0u;
-        s->recovering = 0u;
-        s->hold_left = 0u;
-        return;
+    if (wow == 0u) {
+        return 0u;
     }
-    const int32_t ref = s->ref_mmps;
-    const int32_t wheel = s->wheel_mmps;
-    s->lock_flag = abs_lock_flag(s->lock_flag, ref, wheel, (int32_t)p->lock_min_speed_mmps,
-                                 (int32_t)p->lock_enter_ratio_q10, (int32_t)p->lock_exit_ratio_q10);
-    s->decel_flag = abs_hysteresis(s->decel_flag, s->decel_mmps2, (int32_t)p->decel_enter_mmps2,
-                                   (int32_t)p->decel_exit_mmps2);
-    s->slip_flag = abs_hysteresis(s->slip_flag, abs_slip_q10(ref, wheel),
-                                  (int32_t)p->slip_enter_q10, (int32_t)p->slip_exit_q10);
+    if (spun_up != 0u || since >= timeout_periods ||
+        (wheel >= (int32_t)speed_mmps && wheel * 1024 >= (int32_t)ratio_q10 * ref)) {
+        return 1u;
+    }
+    return 0u;
 }
 
 /* Pressure the wheel could not take at a skid onset: the measured brake
@@ -237,41 +214,6 @@ static uint16_t onset_pressure(uint16_t cmd_dac, uint8_t press_valid, uint16_t a
     }
     const uint32_t meas_dac = ((uint32_t)adc * scale_q12) / 4096u;
     return (meas_dac < cmd_dac) ? (uint16_t)meas_dac : cmd_dac;
-}
-
-/* Skid onset remembers the onset pressure and cancels any recovery; a
- * cleared skid starts the hold (8E) and the re-apply (9E). */
-/*@ requires \valid(s) && modulating <= 1 && skid <= 1 && skid_prev <= 1;
-    requires onset_dac <= ABS_DAC_MAX;
-    assigns s->onset_dac, s->recovering, s->hold_left;
-    behavior onset:
-      assumes modulating == 1 && skid == 1 && skid_prev == 0;
-      ensures s->onset_dac == onset_dac && s->recovering == 0 && s->hold_left == 0;
-    behavior cleared:
-      assumes modulating == 1 && skid == 0 && skid_prev == 1;
-      ensures s->onset_dac == \old(s->onset_dac);
-      ensures s->hold_left == s->hold_periods && s->recovering == 1;
-    behavior steady:
-      assumes modulating == 0 || skid == skid_prev;
-      ensures s->onset_dac == \old(s->onset_dac) && s->recovering == \old(s->recovering);
-      ensures s->hold_left == \old(s->hold_left);
-    complete behaviors;
-    disjoint behaviors;
-*/
-static void skid_transition(abs_state_t *s, uint8_t modulating, uint8_t skid, uint8_t skid_prev,
-                            uint16_t onset_dac)
-{
-    if (modulating == 0u || skid == skid_prev) {
-        return;
-    }
-    if (skid != 0u) {
-        s->onset_dac = onset_dac;
-        s->recovering = 0u;
-        s->hold_left = 0u;
-    } else {
-        s->hold_left = s->hold_periods;
-        s->recovering = 1u;
-    }
 }
 
 /* Command law of one situation (before the demand clamp). */
@@ -335,26 +277,6 @@ static uint32_t command_law(uint8_t sit, uint32_t cmd_q8, uint8_t passthrough, u
     return abs_apply_q8(cmd_q8, apply_q8, demand);
 }
 
-/* 8E counts its hold down; reaching 10E ends a recovery (the 9E target is
- * reached or was never needed). */
-/*@ requires \valid(s) && 1 <= sit <= 10;
-    requires sit == ABS_SIT_FINISH ==> s->hold_left > 0;
-    assigns s->hold_left, s->recovering;
-    ensures sit == ABS_SIT_FINISH ==> s->hold_left == \old(s->hold_left) - 1 &&
-                                      s->recovering == \old(s->recovering);
-    ensures sit == ABS_SIT_INCREASE ==> s->hold_left == \old(s->hold_left) && s->recovering == 0;
-    ensures sit != ABS_SIT_FINISH && sit != ABS_SIT_INCREASE ==>
-            s->hold_left == \old(s->hold_left) && s->recovering == \old(s->recovering);
-*/
-static void advance_recovery(abs_state_t *s, uint8_t sit)
-{
-    if (sit == ABS_SIT_FINISH) {
-        s->hold_left--;
-    } else if (sit == ABS_SIT_INCREASE) {
-        s->recovering = 0u;
-    }
-}
-
 /* SR-01, SR-02: never above pilot demand (nor, therefore, full scale). */
 /*@ requires demand <= ABS_DAC_MAX;
     assigns \nothing;
@@ -367,45 +289,96 @@ static uint32_t clamp_to_demand(uint32_t cmd_q8, uint16_t demand)
     return (cmd_q8 > demand_q8) ? demand_q8 : cmd_q8;
 }
 
+/* The step reads the state, runs the one stage that writes memory (the
+ * speed ring), computes every new value with the pure stages above and
+ * writes the state back once: the VC stays a chain of scalar facts. */
 void abs_step(abs_state_t *s, const abs_params_t *p, const abs_frame_t *in, abs_output_t *out)
 {
     abs_inputs_t v;
     validate_inputs(in, s->wheel_max_pulses, s->nose_max_pulses, s->wow, s->last_wheel_pulses, &v);
-    if (v.wheel_valid != 0u) {
-        s->last_wheel_pulses = v.wheel_pulses;
-    }
     update_speeds(s, v.wheel_pulses, v.nose_pulses);
-    s->ref_mmps = reference_speed(s, v.nose_valid);
-    update_spinup(s, p, v.wow, s->wheel_mmps, s->ref_mmps);
+    const int32_t wheel = s->wheel_mmps;
+    const int32_t ref = reference_speed(s->ref_mmps, s->ref_ramp_mmps, wheel, s->nose_mmps,
+                                        v.nose_valid);
+    const uint16_t since_wow = next_since_wow(v.wow, s->since_wow);
+    const uint8_t spun_up = spinup_latch(v.wow, s->spun_up, since_wow, s->spinup_periods, wheel, ref,
+                                         p->spinup_speed_mmps, p->spinup_ratio_q10);
 
     const uint8_t passthrough =
-        (v.armed == 0u || v.wheel_valid == 0u || s->ref_mmps < (int32_t)p->low_speed_mmps) ? 1u : 0u;
-    const uint8_t modulating = (v.wow != 0u && s->spun_up != 0u && passthrough == 0u) ? 1u : 0u;
+        (v.armed == 0u || v.wheel_valid == 0u || ref < (int32_t)p->low_speed_mmps) ? 1u : 0u;
+    /* spun_up implies weight on wheels (spinup_latch clears it airborne) */
+    const uint8_t modulating = (spun_up != 0u && passthrough == 0u) ? 1u : 0u;
+
+    /* SR-05, SR-07: flags with hysteresis bands, reset outside modulation */
+    uint8_t lock_flag = 0u;
+    uint8_t decel_flag = 0u;
+    uint8_t slip_flag = 0u;
+    if (modulating != 0u) {
+        lock_flag = abs_lock_flag(s->lock_flag, ref, wheel, (int32_t)p->lock_min_speed_mmps,
+                                  (int32_t)p->lock_enter_ratio_q10, (int32_t)p->lock_exit_ratio_q10);
+        decel_flag = abs_hysteresis(s->decel_flag, s->decel_mmps2, (int32_t)p->decel_enter_mmps2,
+                                    (int32_t)p->decel_exit_mmps2);
+        slip_flag = abs_hysteresis(s->slip_flag, abs_slip_q10(ref, wheel), (int32_t)p->slip_enter_q10,
+                                   (int32_t)p->slip_exit_q10);
+    }
     const uint8_t skid_prev = (s->decel_flag != 0u || s->slip_flag != 0u) ? 1u : 0u;
+    const uint8_t skid = (decel_flag != 0u || slip_flag != 0u) ? 1u : 0u;
+
+    /* skid onset remembers the pressure the wheel could not take and cancels
+     * a recovery; a cleared skid starts the hold (8E) and the re-apply (9E) */
     const uint16_t cmd_dac = (uint16_t)(s->cmd_q8 / 256u);
-    s->modulating = modulating;
-    update_flags(s, p, modulating);
-    const uint8_t skid = (s->decel_flag != 0u || s->slip_flag != 0u) ? 1u : 0u;
-    skid_transition(s, modulating, skid, skid_prev,
-                    onset_pressure(cmd_dac, v.press_valid, in->brake_pressure_adc,
-                                   s->press_scale_q12));
+    uint16_t onset_dac = s->onset_dac;
+    uint8_t recovering = 0u;
+    uint16_t hold_left = 0u;
+    if (modulating != 0u) {
+        recovering = s->recovering;
+        hold_left = s->hold_left;
+        if (skid != 0u && skid_prev == 0u) {
+            onset_dac = onset_pressure(cmd_dac, v.press_valid, in->brake_pressure_adc,
+                                       s->press_scale_q12);
+            recovering = 0u;
+            hold_left = 0u;
+        } else if (skid == 0u && skid_prev != 0u) {
+            recovering = 1u;
+            hold_left = s->hold_periods;
+        }
+    }
 
-    const uint16_t init_dac = abs_scale_q10(s->onset_dac, p->drop_ratio_q10);
-    const uint16_t reapply_full = abs_scale_q10(s->onset_dac, p->reapply_ratio_q10);
+    const uint16_t init_dac = abs_scale_q10(onset_dac, p->drop_ratio_q10);
+    const uint16_t reapply_full = abs_scale_q10(onset_dac, p->reapply_ratio_q10);
     const uint16_t reapply_dac = (reapply_full > v.demand_dac) ? v.demand_dac : reapply_full;
-    s->reapply_target_dac = reapply_dac;
     const uint8_t above_init = (cmd_dac > init_dac) ? 1u : 0u;
-    const uint8_t holding = (s->hold_left > 0u) ? 1u : 0u;
+    const uint8_t holding = (hold_left > 0u) ? 1u : 0u;
     const uint8_t reapplying =
-        (s->recovering != 0u && s->cmd_q8 < (uint32_t)reapply_dac * 256u) ? 1u : 0u;
+        (recovering != 0u && s->cmd_q8 < (uint32_t)reapply_dac * 256u) ? 1u : 0u;
 
-    const uint8_t sit = abs_classify(v.wow, s->spun_up, passthrough, s->lock_flag, skid, skid_prev,
-                                     s->decel_flag, above_init, holding, reapplying);
+    const uint8_t sit = abs_classify(v.wow, spun_up, passthrough, lock_flag, skid, skid_prev,
+                                     decel_flag, above_init, holding, reapplying);
     const uint32_t law = command_law(sit, s->cmd_q8, passthrough, v.demand_dac, init_dac,
                                      reapply_dac, s->drop_q8, s->release_q8, s->reapply_q8,
                                      s->apply_q8);
-    advance_recovery(s, sit);
+    if (sit == ABS_SIT_FINISH) {
+        hold_left--; /* 8E counts its hold down */
+    } else if (sit == ABS_SIT_INCREASE) {
+        recovering = 0u; /* the 9E target is reached (or was never needed) */
+    }
     const uint32_t cmd = clamp_to_demand(law, v.demand_dac);
+
+    if (v.wheel_valid != 0u) {
+        s->last_wheel_pulses = v.wheel_pulses;
+    }
+    s->ref_mmps = ref;
+    s->since_wow = since_wow;
+    s->wow = v.wow;
+    s->spun_up = spun_up;
+    s->modulating = modulating;
+    s->lock_flag = lock_flag;
+    s->decel_flag = decel_flag;
+    s->slip_flag = slip_flag;
+    s->onset_dac = onset_dac;
+    s->recovering = recovering;
+    s->hold_left = hold_left;
+    s->reapply_target_dac = reapply_dac;
     s->cmd_q8 = cmd;
     s->situation = sit;
 

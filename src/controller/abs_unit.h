@@ -43,6 +43,8 @@ typedef struct abs_state {
     uint32_t wheel_decel_k;    /* mm/s^2 per pulse difference between windows */
     uint16_t wheel_max_pulses; /* larger counts are out of range */
     uint16_t nose_max_pulses;
+    uint32_t wheel_sum_max;    /* window * wheel_max_pulses: largest windowed pulse sum */
+    uint32_t nose_sum_max;     /* window * nose_max_pulses */
     uint32_t ref_ramp_mmps;    /* reference fall limit per period, mm/s */
     uint32_t press_scale_q12;  /* pressure ADC count -> DAC count, Q12 */
     uint32_t drop_q8;          /* rates per period, DAC counts Q8 */
@@ -87,7 +89,7 @@ typedef struct abs_state {
 /*@ requires \valid(s) && \valid_read(p) && \separated(s, p);
     assigns *s;
     ensures 0 <= \result < ABS_PARAM_COUNT;
-    ensures SR_11_refuse_invalid: !abs_params_ok(p) ==> \result != ABS_PARAM_OK;
+    ensures SR_11_refuse_invalid: !\old(abs_params_ok(p)) ==> \result != ABS_PARAM_OK;
     ensures SR_11_valid_state: \result == ABS_PARAM_OK ==> abs_state_ok(s);
     ensures \result == ABS_PARAM_OK ==> s->cmd_q8 == 0 && s->situation == ABS_SIT_AIRBORNE;
     ensures \result != ABS_PARAM_OK ==> s->initialized == 0;

@@ -195,6 +195,26 @@ static void test_spinup_by_wheel_speed(void **state)
     assert_int_not_equal(r.out.situation, ABS_SIT_LOCKED);
 }
 
+/* A long taxi: the periods-since-touchdown counter saturates instead of
+ * wrapping (a wrap would re-arm the spin-up timeout logic). */
+static void test_since_wow_saturates_on_long_ground_roll(void **state)
+{
+    (void)state;
+    rig_t r;
+    rig_init(&r);
+    for (uint32_t i = 0; i < 65600u; i++) {
+        rig_step(&r, 5.0, 5.0, 0u, 1u, 1u);
+    }
+    assert_int_equal(r.s.since_wow, UINT16_MAX);
+    assert_int_equal(r.s.spun_up, 1u);
+    rig_step(&r, 5.0, 5.0, 0u, 1u, 1u);
+    assert_int_equal(r.s.since_wow, UINT16_MAX);
+    /* lift-off clears it */
+    rig_step(&r, 5.0, 5.0, 0u, 0u, 1u);
+    assert_int_equal(r.s.since_wow, 0u);
+    assert_int_equal(r.s.spun_up, 0u);
+}
+
 static void test_SR_05_locked_wheel_released_within_one_period(void **state)
 {
     (void)state;
@@ -536,6 +556,7 @@ int main(void)
         cmocka_unit_test(test_SR_11_defaults_accepted),
         cmocka_unit_test(test_SR_11_invalid_parameters_refused),
         cmocka_unit_test(test_SR_03_airborne_full_release),
+        cmocka_unit_test(test_since_wow_saturates_on_long_ground_roll),
         cmocka_unit_test(test_SR_04_no_spinup_release_until_timeout),
         cmocka_unit_test(test_spinup_by_wheel_speed),
         cmocka_unit_test(test_SR_05_locked_wheel_released_within_one_period),
