@@ -82,12 +82,23 @@ run_campaign() {
               features:($ft/10|floor), corpus_files:$corp, crashes:$crashes, exit_status:$rc}' \
             >> "$report_dir/history.jsonl"
     done
-    summarize "$@"
+    # The record covers every harness in the history, not only this run's:
+    # a one-harness campaign must not drop the others' totals.
+    local all
+    all=$(printf '%s\n' "$@" | cat - <(jq -r .harness "$report_dir/history.jsonl") | awk '!seen[$0]++')
+    # shellcheck disable=SC2086
+    summarize $all
 }
 
 summarize() {
     local names; names=$(printf '%s\n' "$@" | jq -R . | jq -sc .)
-    jq -s --argjson names "$names" '
+    local n committed='{}'
+    for n in "$@"; do # the committed corpus as it is now (after a merge: minimized)
+        committed=$(jq -c --arg n "$n" --argjson f "$(find "fuzz/corpus/$n" -type f 2>/dev/null | wc -l)" \
+            --argjson b "$(find "fuzz/corpus/$n" -type f -exec cat {} + 2>/dev/null | wc -c)" \
+            '. + {($n): {files: $f, bytes: $b}}' <<< "$committed")
+    done
+    jq -s --argjson names "$names" --argjson committed "$committed" '
       [ .[] | select(.harness as $h | $names | index($h)) ] as $runs
       | { generated: (now | todate), clang: ($runs[-1].clang),
           harnesses: [ $names[] as $n
@@ -99,6 +110,7 @@ summarize() {
                            crash_free_seconds: ($r | map(select(.crashes == 0) | .seconds) | add // 0),
                            crash_free_execs: ($r | map(select(.crashes == 0) | .execs) | add // 0),
                            notes: ($r | map(.note // empty)),
+                           committed_corpus: $committed[$n],
                            session_runs: ($r | length) } ] }' \
         "$report_dir/history.jsonl" > "$report_dir/last_campaign.json"
     jq -r '["harness","secs","execs","exec/s","cov","features","corpus","crashes","total_s","total_execs","total_crashes","crash_free_s","crash_free_execs"],

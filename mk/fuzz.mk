@@ -9,8 +9,10 @@
 #                              driver (fuzz/replay_main.c) with ASan+UBSan (make check)
 #   make bench-fuzz            exec/s per harness (FUZZ_BENCH_SECONDS each, one core),
 #                              campaign build (ASan+UBSan) and a -O2 build without
-#                              sanitizers; reports/fuzz/bench{,-fast}.json; measured,
-#                              never asserted (targets: abs_step 100k/s, scenario_ini 20k/s)
+#                              sanitizers, wall-clock and per CPU second, with the
+#                              build and the command; reports/fuzz/bench{,-fast}.json;
+#                              measured, never asserted (targets: abs_step 100k/s,
+#                              scenario_ini 20k/s)
 # Crashes land in fuzz/crashes/NAME/ (artifact prefix, not committed); curated
 # reproducers of open defects are kept in fuzz/repro/NAME/ (see its README).
 FUZZ_NAMES    := scenario_ini abs_step plant_step writers
