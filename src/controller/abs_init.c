@@ -204,8 +204,8 @@ static int scaling_fits(uint64_t n, uint64_t wmax, uint64_t nmax, uint64_t wscal
     const uint64_t nn = n * nmax;
     //@ assert nw * wscale <= 32 * 4096 * 0xFFFFFF && nn * nscale <= 32 * 4096 * 0xFFFFFF;
     /* NEVER: dk <= 3.3e7 and the products <= 2^29 - 1 whenever the scales are 24-bit */
-    if (NEVER(dk > 2147483647u || nw * wscale >= 256u * (ABS_SPEED_MAX + 1u) ||
-              nn * nscale >= 256u * (ABS_SPEED_MAX + 1u))) {
+    const uint64_t speed_sum_limit = 256u * ((uint64_t)ABS_SPEED_MAX + 1u); /* 2^29 */
+    if (NEVER(dk > 2147483647u || nw * wscale >= speed_sum_limit || nn * nscale >= speed_sum_limit)) {
         return 0;
     }
     //@ assert nw * dk <= 32 * 4096 * 2147483647;
