@@ -40,9 +40,22 @@ REPLAY_LIB    := $(REPLAY_BUILD)/libskidproof_replay.a
 REPLAY_BINS   := $(addprefix $(REPLAY_BUILD)/,$(FUZZ_NAMES))
 REPLAY_CFLAGS := $(CSTD) -g -O1 -fno-omit-frame-pointer $(FUZZ_SAN)
 
-$(FUZZ_BUILD)/obj/%.o: %.c | $(BUILD)/.bootstrapped
+# The controller is built without comparison tracing. abs_step runs it up
+# to 128 times per input, and tracing its compares (plus the UBSan
+# pointer-overflow checks in its ring loop, which sancov traces as well)
+# halved the campaign build's rate (45k-53k -> 90k-119k exec/s without it,
+# same harness, load ~3.8); from an empty corpus, with 3 seeds of 45-60 s
+# each, both builds reached the same edges and features (250-254 edges), so
+# the tracing bought no guidance here (libFuzzer uses 1- and 2-byte
+# compares only with -use_value_profile=1, which the campaigns do not set).
+# ASan, UBSan and edge counters stay. FUZZ_CTRL_COV= restores the default.
+FUZZ_CTRL_COV ?= -fno-sanitize-coverage=trace-cmp
+$(patsubst %.c,$(FUZZ_BUILD)/obj/%.o,$(CTRL_SRCS)) $(patsubst %.c,$(BUILD)/fuzz-fast/obj/%.o,$(CTRL_SRCS)): \
+  FUZZ_OBJ_COV = $(FUZZ_CTRL_COV)
+# Flags live here: a change of them must rebuild the fuzz libraries.
+$(FUZZ_BUILD)/obj/%.o: %.c mk/fuzz.mk | $(BUILD)/.bootstrapped
 	@mkdir -p $(dir $@)
-	$(FUZZ_CC) $(CPPFLAGS) $(FUZZ_CFLAGS) -fsanitize=fuzzer-no-link -MMD -MP -c $< -o $@
+	$(FUZZ_CC) $(CPPFLAGS) $(FUZZ_CFLAGS) -fsanitize=fuzzer-no-link $(FUZZ_OBJ_COV) -MMD -MP -c $< -o $@
 
 $(FUZZ_LIB): $(FUZZ_LIB_OBJS)
 	rm -f $@ && ar rcs $@ $^
@@ -69,9 +82,9 @@ FUZZ_FAST_BUILD    := $(BUILD)/fuzz-fast
 FUZZ_FAST_LIB_OBJS := $(patsubst %.c,$(FUZZ_FAST_BUILD)/obj/%.o,$(LIB_SRCS))
 FUZZ_FAST_LIB      := $(FUZZ_FAST_BUILD)/libskidproof_fast.a
 FUZZ_FAST_BINS     := $(addprefix $(FUZZ_FAST_BUILD)/,$(FUZZ_NAMES))
-$(FUZZ_FAST_BUILD)/obj/%.o: %.c | $(BUILD)/.bootstrapped
+$(FUZZ_FAST_BUILD)/obj/%.o: %.c mk/fuzz.mk | $(BUILD)/.bootstrapped
 	@mkdir -p $(dir $@)
-	$(FUZZ_CC) $(CPPFLAGS) $(CSTD) -O2 -g -fsanitize=fuzzer-no-link -MMD -MP -c $< -o $@
+	$(FUZZ_CC) $(CPPFLAGS) $(CSTD) -O2 -g -fsanitize=fuzzer-no-link $(FUZZ_OBJ_COV) -MMD -MP -c $< -o $@
 $(FUZZ_FAST_LIB): $(FUZZ_FAST_LIB_OBJS)
 	rm -f $@ && ar rcs $@ $^
 define fuzz_fast_rules
