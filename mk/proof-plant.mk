@@ -22,7 +22,8 @@ PLANT_WP_BASE    := -wp -wp-no-dynamic -warn-signed-overflow -warn-signed-downca
                     -warn-unsigned-overflow -warn-unsigned-downcast
 
 PLANT_PROOF_SRCS := src/plant/friction.c src/plant/brake.c src/plant/strut.c \
-                    src/plant/range_check.c
+                    src/plant/range_check.c src/plant/rpcs.c src/plant/linsolve.c \
+                    src/plant/wheel.c src/plant/aero.c src/plant/state_check.c
 
 PROOF_MODULES += plant-ieee plant-real eva
 
@@ -38,11 +39,17 @@ PROOF_plant-ieee_MODEL := IEEE float (default)
 # strut_damping_force (a rebound factor chosen by the sign of the rate),
 # strut_geometry (the stroke is a path-dependent quotient Gappa cannot
 # bound), strut_spring_force / strut_force (libm pow: its contract only
-# promises a finite result when the real pow is finite).
+# promises a finite result when the real pow is finite),
+# thrust_forces (tried: 5 of 29 goals fail, the cos/sin of the thrust angle
+# merged from two paths and the engine count's int-to-double product),
+# and, not tried because they share those obstacles (quotients bounded only
+# by relations, sqrt/atan2, the unbounded table slope): orifice,
+# valve_flow_d, valve_flow, rpcs_rhs, rpcs_step, linsolve (Eva's justified
+# alarms), wheel_step, aero_forces, plant_state_first_violation.
 PLANT_IEEE_FCTS := clampd slip_of shape_pos mu_shape mu_shape_slope \
                    table_segment mu_ratio_of_slip mu_ratio_slope \
                    mu_of_slip mu_peak_slip mu_max_at brake_stack_force brake_play brake_torque \
-                   ranges_ok finite_d is_flag
+                   ranges_ok finite_d is_flag valve_spool_target piston_spring_force rpcs_clamp
 PLANT_COMMA := ,
 PLANT_EMPTY :=
 PLANT_SPACE := $(PLANT_EMPTY) $(PLANT_EMPTY)

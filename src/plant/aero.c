@@ -37,6 +37,11 @@ thrust_forces_t thrust_forces(const plant_engine_params_t *e, double cos_theta, 
 {
     double r = reverse_fraction;
     double per_engine = (1.0 - r) * e->idle_thrust_n - r * e->reverse_thrust_n;
+    /* PR-12: the bound per engine first (the provers miss it inside the
+     * product with the engine count) */
+    /*@ assert thrust_idle_part: 0.0 <= (1.0 - r) * e->idle_thrust_n <= e->idle_thrust_n; */
+    /*@ assert thrust_reverse_part: 0.0 <= r * e->reverse_thrust_n <= e->reverse_thrust_n; */
+    /*@ assert thrust_per_engine: -e->reverse_thrust_n <= per_engine <= e->idle_thrust_n; */
     double total = (double)e->engine_count * per_engine;
     double ca = 1.0;
     double sa = 0.0;

@@ -21,6 +21,7 @@
 #ifndef SKIDPROOF_PLANT_H
 #define SKIDPROOF_PLANT_H
 
+#include "plant_acsl.h"
 #include "plant_error.h"
 #include "plant_params.h"
 
@@ -61,6 +62,41 @@ typedef struct plant_state {
     double strut_work_j;       /* work of the strut (spring, damping, projection) forces */
     double gravity_work_j;     /* work of gravity */
 } plant_state_t;
+
+/*@ // PR-13: every field of *s finite and inside the declared ranges of plant.h.
+    predicate plant_state_ok(plant_state_t *s, plant_hydraulic_params_t *h) =
+      \is_finite(s->time_s) && 0.0 <= s->time_s <= 1.0e+5 &&
+      \is_finite(s->x_m) && -1.0e+4 <= s->x_m <= 1.0e+5 &&
+      \is_finite(s->xdot_mps) && -10.0 <= s->xdot_mps <= 150.0 &&
+      \is_finite(s->z_m) && -10.0 <= s->z_m <= 100.0 &&
+      \is_finite(s->zdot_mps) && -20.0 <= s->zdot_mps <= 20.0 &&
+      \is_finite(s->theta_rad) && -0.5 <= s->theta_rad <= 0.5 &&
+      \is_finite(s->thetadot_radps) && -5.0 <= s->thetadot_radps <= 5.0 &&
+      \is_finite(s->nose_omega_radps) && 0.0 <= s->nose_omega_radps <= 1000.0 &&
+      \is_finite(s->nose_angle_rad) && -1.0e+15 <= s->nose_angle_rad <= 1.0e+15 &&
+      \is_finite(s->main_omega_radps) && 0.0 <= s->main_omega_radps <= 1000.0 &&
+      \is_finite(s->main_angle_rad) && -1.0e+15 <= s->main_angle_rad <= 1.0e+15 &&
+      \is_finite(s->valve_spool_m) &&
+      -h->valve_max_displacement_m <= s->valve_spool_m <= h->valve_max_displacement_m &&
+      \is_finite(s->line_pressure_pa) &&
+      h->vapour_pressure_pa <= s->line_pressure_pa <= h->supply_pressure_pa &&
+      \is_finite(s->brake_pressure_pa) &&
+      h->vapour_pressure_pa <= s->brake_pressure_pa <= h->supply_pressure_pa &&
+      \is_finite(s->piston_pos_m) && 0.0 <= s->piston_pos_m <= h->piston_travel_max_m &&
+      \is_finite(s->piston_vel_mps) && -100.0 <= s->piston_vel_mps <= 100.0 &&
+      \is_finite(s->brake_play_pa) && 0.0 <= s->brake_play_pa <= 1.0e+11 &&
+      \is_finite(s->spoiler_fraction) && 0.0 <= s->spoiler_fraction <= 1.0 &&
+      \is_finite(s->reverse_fraction) && 0.0 <= s->reverse_fraction <= 1.0 &&
+      \is_finite(s->main_touchdown_time_s) && -1.0 <= s->main_touchdown_time_s <= 1.0e+5 &&
+      \is_finite(s->nose_touchdown_time_s) && -1.0 <= s->nose_touchdown_time_s <= 1.0e+5 &&
+      \is_finite(s->brake_energy_j) && -1.0e+15 <= s->brake_energy_j <= 1.0e+15 &&
+      \is_finite(s->tyre_energy_j) && -1.0e+15 <= s->tyre_energy_j <= 1.0e+15 &&
+      \is_finite(s->rolling_energy_j) && -1.0e+15 <= s->rolling_energy_j <= 1.0e+15 &&
+      \is_finite(s->aero_work_j) && -1.0e+15 <= s->aero_work_j <= 1.0e+15 &&
+      \is_finite(s->thrust_work_j) && -1.0e+15 <= s->thrust_work_j <= 1.0e+15 &&
+      \is_finite(s->strut_work_j) && -1.0e+15 <= s->strut_work_j <= 1.0e+15 &&
+      \is_finite(s->gravity_work_j) && -1.0e+15 <= s->gravity_work_j <= 1.0e+15;
+*/
 
 /* Inputs held over one step. The pedal is NOT a plant input (it goes to the unit). */
 typedef struct plant_inputs {
@@ -123,6 +159,10 @@ int plant_step(plant_state_t *s, const plant_params_t *p, const plant_inputs_t *
 
 /* Name of the first state field non-finite or outside its declared range
  * (see the top of this file), or NULL when all are inside. */
+/*@ requires \valid_read(s) && \valid_read(p);
+    assigns \nothing;
+    ensures PR_13_out_of_range_sound: \result == \null ==> plant_state_ok(s, &p->hydraulics);
+*/
 const char *plant_state_out_of_range(const plant_state_t *s, const plant_params_t *p);
 
 #endif /* SKIDPROOF_PLANT_H */

@@ -92,6 +92,39 @@
     \is_finite(s->damping_linear_nspm) && 0.0 <= s->damping_linear_nspm <= 2.0e+7 &&
     \is_finite(s->damping_quad_ns2pm2) && 0.0 <= s->damping_quad_ns2pm2 <= 2.0e+8 &&
     \is_finite(s->rebound_factor) && 1.0 <= s->rebound_factor <= 12.0;
+
+  // Wheel parameters in their declared ranges.
+  predicate wheel_params_ok(plant_wheel_params_t *w) =
+    \valid_read(w) &&
+    \is_finite(w->radius_m) && 0.15 <= w->radius_m <= 1.25 &&
+    \is_finite(w->inertia_kgm2) && 0.25 <= w->inertia_kgm2 <= 2.0e+3 &&
+    \is_finite(w->rolling_resistance) && 0.0 <= w->rolling_resistance <= 0.125;
+
+  // Aerodynamic, airframe and environment parameters (the part of
+  // plant_params_t that aero_forces reads) in their declared ranges.
+  predicate aero_params_ok(plant_params_t *p) =
+    \valid_read(p) &&
+    \is_finite(p->aero.cl0) && 0.0 <= p->aero.cl0 <= 4.0 &&
+    \is_finite(p->aero.cl_alpha_per_rad) && 0.0 <= p->aero.cl_alpha_per_rad <= 10.0 &&
+    \is_finite(p->aero.cd0) && 0.0 <= p->aero.cd0 <= 0.5 &&
+    \is_finite(p->aero.cd_k) && 0.0 <= p->aero.cd_k <= 0.25 &&
+    \is_finite(p->aero.cm0) && -1.0 <= p->aero.cm0 <= 1.0 &&
+    \is_finite(p->aero.cm_alpha_per_rad) && -4.0 <= p->aero.cm_alpha_per_rad <= 0.0 &&
+    \is_finite(p->aero.cm_q_per_rad) && -50.0 <= p->aero.cm_q_per_rad <= 0.0 &&
+    \is_finite(p->aero.spoiler_cl_factor) && 0.0 <= p->aero.spoiler_cl_factor <= 1.0 &&
+    \is_finite(p->aero.spoiler_cd_increment) && 0.0 <= p->aero.spoiler_cd_increment <= 0.5 &&
+    \is_finite(p->airframe.chord_m) && 0.5 <= p->airframe.chord_m <= 20.0 &&
+    \is_finite(p->airframe.wing_area_m2) && 5.0 <= p->airframe.wing_area_m2 <= 1.0e+3 &&
+    \is_finite(p->env.air_density_kgpm3) && 0.25 <= p->env.air_density_kgpm3 <= 2.0;
+
+  // Engine parameters in their declared ranges.
+  predicate engine_params_ok(plant_engine_params_t *e) =
+    \valid_read(e) &&
+    0 <= e->engine_count <= 8 &&
+    \is_finite(e->idle_thrust_n) && 0.0 <= e->idle_thrust_n <= 1.0e+5 &&
+    \is_finite(e->thrust_angle_rad) && -0.25 <= e->thrust_angle_rad <= 0.25 &&
+    \is_finite(e->thrust_arm_m) && -10.0 <= e->thrust_arm_m <= 10.0 &&
+    \is_finite(e->reverse_thrust_n) && 0.0 <= e->reverse_thrust_n <= 5.0e+5;
 */
 
 #endif /* SKIDPROOF_PLANT_ACSL_H */
