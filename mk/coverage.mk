@@ -53,14 +53,14 @@ coverage-gate: coverage
 	tools/coverage_gate.sh $(COV_REPORT)/summary.json src $(COV_GATE_SRC_LINE) $(COV_GATE_SRC_BRANCH) || rc=1; \
 	exit $$rc
 
-# The two halves separately. In make check: the src/ gate only, because the
-# controller's 100 % branch gate does not hold yet (2026-12-13: 95.9 %, the
-# defensive scaling conditions of abs_init and the since_wow saturation; see
-# reports/coverage/uncovered.txt). Move to coverage-gate once it holds.
+# The two halves separately (both in make check through coverage-gate).
+# The controller gate holds at 100 % lines and branches since 2026-12-13:
+# the unreachable scaling checks of abs_init are NEVER() (abs_defensive.h,
+# each justified at the use) and the since_wow saturation has its test.
 .PHONY: coverage-gate-src coverage-gate-controller
 coverage-gate-src: coverage
 	tools/coverage_gate.sh $(COV_REPORT)/summary.json src $(COV_GATE_SRC_LINE) $(COV_GATE_SRC_BRANCH)
 coverage-gate-controller: coverage
 	tools/coverage_gate.sh $(COV_REPORT)/controller.json controller $(COV_GATE_CTRL_LINE) $(COV_GATE_CTRL_BRANCH)
 
-CHECK_TARGETS += coverage-gate-src
+CHECK_TARGETS += coverage-gate

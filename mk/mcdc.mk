@@ -75,3 +75,6 @@ mcdc-gate: mcdc
 	@jq -e --argjson g $(MCDC_GATE) '.data[0].totals.mcdc.percent >= $$g' $(MCDC_REPORT)/mcdc.json >/dev/null \
 	  || { echo "mcdc gate FAILED (< $(MCDC_GATE) %): see $(MCDC_REPORT)/mcdc-uncovered.txt" >&2; exit 1; }
 	@echo "mcdc gate passed ($(MCDC_GATE) %)"
+
+# MC/DC gate of the controller (100 % of condition pairs) in make check.
+CHECK_TARGETS += mcdc-gate

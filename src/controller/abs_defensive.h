@@ -10,8 +10,10 @@
 #define SKIDPROOF_ABS_DEFENSIVE_H
 
 #ifdef SKIDPROOF_COVERAGE
-#define NEVER(x) (0)
-#define ALWAYS(x) (1)
+/* sizeof keeps the operands "used" (no unused-variable warnings) without
+ * evaluating them: no code and no branch of x exists in these builds */
+#define NEVER(x) ((void)sizeof(x), 0)
+#define ALWAYS(x) ((void)sizeof(x), 1)
 #else
 #define NEVER(x) (x)
 #define ALWAYS(x) (x)
