@@ -116,3 +116,11 @@ proof-replay:
 	@echo "make proof-replay: $$(cat $(PROOF_REPORTS)/time.replay) s wall (target 60 s)"
 	@tools/proof_versions.sh
 	@tools/proof_report.py $(PROOF_REPORTS)
+
+# E-ACSL: the plant contracts compiled into the closed-loop simulator and run
+# over the scenario campaign (what Frama-C 25 can check of them, and why not
+# more: proofs/plant/eacsl/eacsl-run, docs/proofs.md).
+EACSL_OBJS := $(filter-out $(BUILD)/obj/src/plant/%,$(LIB_OBJS)) $(CLI_OBJS)
+.PHONY: eacsl
+eacsl: $(EACSL_OBJS)
+	@proofs/plant/eacsl/eacsl-run $(BUILD)/eacsl reports/eacsl $(EACSL_OBJS)
