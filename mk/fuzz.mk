@@ -46,8 +46,9 @@ REPLAY_CFLAGS := $(CSTD) -g -O1 -fno-omit-frame-pointer $(FUZZ_SAN)
 # halved the campaign build's rate (45k-53k -> 90k-119k exec/s without it,
 # same harness, load ~3.8); from an empty corpus, with 3 seeds of 45-60 s
 # each, both builds reached the same edges and features (250-254 edges), so
-# the tracing bought no guidance here (libFuzzer uses 1- and 2-byte
-# compares only with -use_value_profile=1, which the campaigns do not set).
+# the tracing bought no measurable guidance here (libFuzzer uses 1- and
+# 2-byte compares only with -use_value_profile=1, which the campaigns do not
+# set).
 # ASan, UBSan and edge counters stay. FUZZ_CTRL_COV= restores the default.
 FUZZ_CTRL_COV ?= -fno-sanitize-coverage=trace-cmp
 $(patsubst %.c,$(FUZZ_BUILD)/obj/%.o,$(CTRL_SRCS)) $(patsubst %.c,$(BUILD)/fuzz-fast/obj/%.o,$(CTRL_SRCS)): \
