@@ -57,22 +57,6 @@ static void surfaces_step(plant_state_t *n, const plant_params_t *p, double dt)
     n->reverse_fraction = ramp(n->reverse_fraction, 1.0 / e->reverse_spool_time_s, dt, deploy);
 }
 
-/* Validity of the new state n (every field finite and in range); strokes_m
- * are the strut strokes extrapolated to the end of the step. */
-static int state_check(const plant_state_t *n, const plant_params_t *p, double nose_stroke_m,
-                       double main_stroke_m, const char **field)
-{
-    int nonfinite;
-    *field = plant_state_first_violation(n, p, &nonfinite);
-    if (*field != NULL) {
-        return nonfinite ? PLANT_ERR_NONFINITE : PLANT_ERR_RANGE;
-    }
-    if (!(nose_stroke_m < p->nose_strut.stroke_max_m && main_stroke_m < p->main_strut.stroke_max_m)) {
-        return PLANT_ERR_STRUT_BOTTOMED;
-    }
-    return PLANT_OK;
-}
-
 static int inputs_ok(const plant_inputs_t *u, double dt_s)
 {
     const range_check_t r[] = {
@@ -195,15 +179,15 @@ int plant_step(plant_state_t *s, const plant_params_t *p, const plant_inputs_t *
     n.rolling_energy_j += dt * (wm.rolling_torque_nm * om + wn.rolling_torque_nm * on);
 
     const char *field = NULL;
-    rc = state_check(&n, p, gn.geo.stroke_m + dt * gn.geo.stroke_rate_mps,
-                     gm.geo.stroke_m + dt * gm.geo.stroke_rate_mps, &field);
+    /* PR-13: the only store into *s, and only for an accepted state */
+    rc = plant_state_commit(s, &n, p, gn.geo.stroke_m + dt * gn.geo.stroke_rate_mps,
+                            gm.geo.stroke_m + dt * gm.geo.stroke_rate_mps, &field);
     if (aux) {
         aux->range_field = field;
     }
     if (rc != PLANT_OK) {
         return rc;
     }
-    *s = n;
     if (aux) {
         aux->airspeed_mps = v + p->env.headwind_mps;
         aux->main_slip = wm.slip;

@@ -93,3 +93,18 @@ const char *plant_state_out_of_range(const plant_state_t *s, const plant_params_
     return plant_state_first_violation(s, p, &nonfinite);
 }
 
+
+int plant_state_commit(plant_state_t *s, const plant_state_t *n, const plant_params_t *p,
+                       double nose_stroke_m, double main_stroke_m, const char **field)
+{
+    int nonfinite;
+    *field = plant_state_first_violation(n, p, &nonfinite);
+    if (*field != NULL) {
+        return nonfinite ? PLANT_ERR_NONFINITE : PLANT_ERR_RANGE;
+    }
+    if (!(nose_stroke_m < p->nose_strut.stroke_max_m && main_stroke_m < p->main_strut.stroke_max_m)) {
+        return PLANT_ERR_STRUT_BOTTOMED;
+    }
+    *s = *n;
+    return PLANT_OK;
+}
