@@ -187,7 +187,7 @@ static uint64_t press_scale(uint64_t fs_kpa, uint64_t supply_kpa)
 /*@ requires 4 <= n <= 32 && 1 <= wmax <= 20000 && 1 <= nmax <= 20000;
     requires wscale <= TWO_PI_E6 * 2000 * 256 + 1 && nscale <= TWO_PI_E6 * 2000 * 256 + 1;
     assigns \nothing;
-    ensures \result <= 1;
+    ensures 0 <= \result <= 1;
     ensures \result == 1 <==>
       (1 <= wmax <= 4096 && 1 <= nmax <= 4096 && wscale <= 0xFFFFFF && nscale <= 0xFFFFFF &&
        dk <= 2147483647 && n * wmax * wscale < 256 * (ABS_SPEED_MAX + 1) &&
