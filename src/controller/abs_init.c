@@ -364,22 +364,17 @@ static int check_params(const abs_params_t *p)
 
 int abs_init(abs_state_t *s, const abs_params_t *p)
 {
+    s->initialized = 0u;
     const int rc = check_params(p);
     if (rc != ABS_PARAM_OK) {
-        s->initialized = 0u;
         return rc;
     }
-    /* built in a local and copied out whole: *s changes only once, and only
-     * to a valid state (the proofs then need no frame reasoning about p) */
-    abs_state_t k;
-    if (derive_scaling(&k, p) != ABS_PARAM_OK) {
-        s->initialized = 0u;
+    if (derive_scaling(s, p) != ABS_PARAM_OK) {
         return ABS_PARAM_SCALING;
     }
-    derive_rates(&k, p);
-    reset_dynamic(&k);
-    //@ assert abs_scaling_ok(&k) && abs_rates_ok(&k) && abs_ring_ok(&k);
-    k.initialized = 1u;
-    *s = k;
+    derive_rates(s, p);
+    reset_dynamic(s);
+    //@ assert abs_scaling_ok(s) && abs_rates_ok(s) && abs_ring_ok(s);
+    s->initialized = 1u;
     return ABS_PARAM_OK;
 }
