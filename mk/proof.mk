@@ -70,4 +70,10 @@ proof-controller:
 proof-replay-controller:
 	$(call proof_run,controller,offline)
 
-CHECK_TARGETS += proof-replay
+# make check replays the modules two at a time (2 cores): its wall time is
+# then about the slowest module's (plant-real), not the sum of all four.
+.PHONY: proof-replay-check
+proof-replay-check:
+	@$(MAKE) --no-print-directory -j2 proof-replay
+
+CHECK_TARGETS += proof-replay-check
