@@ -182,7 +182,7 @@ static uint64_t press_scale(uint64_t fs_kpa, uint64_t supply_kpa)
  * range (abs_scaling_ok). Only the pulse limits and the 24-bit speed scales
  * can fail for valid parameters; the products and the deceleration constant
  * then always fit (exhaustive check of the parameter corners,
- * docs/controller.md "scaling"), but WP proves the step from these bounds,
+ * docs/controller.md "Proofs"), but WP proves the step from these bounds,
  * so they are checked, as defensive code the valid parameters never reach. */
 /*@ requires 4 <= n <= 32 && 1 <= wmax <= 20000 && 1 <= nmax <= 20000;
     requires wscale <= TWO_PI_E6 * 2000 * 256 + 1 && nscale <= TWO_PI_E6 * 2000 * 256 + 1;

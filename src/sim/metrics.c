@@ -6,9 +6,10 @@
 #define SPINUP_SLIP 0.2
 #define SPINUP_WINDOW_S 3.0 /* a wheel not spun up by then counts as spun up (and locked) */
 
-void metrics_init(metrics_t *m)
+void metrics_init(metrics_t *m, double brake_force_cap_n)
 {
     memset(m, 0, sizeof *m);
+    m->brake_force_cap_n = brake_force_cap_n;
     m->td_time_s = -1.0;
 }
 

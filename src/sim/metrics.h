@@ -26,7 +26,7 @@ typedef struct metrics {
     double friction_impulse_ns;  /* integral of main friction force while braking */
     double available_impulse_ns; /* integral of min(mu_peak * N, brake_force_cap_n) while braking */
     double peak_impulse_ns;      /* integral of mu_peak * N while braking */
-    double brake_force_cap_n;    /* brake torque capacity / rolling radius, N (set after init) */
+    double brake_force_cap_n;    /* brake torque capacity / rolling radius, N */
     double locked_time_s;
     double max_slip_after_spinup;
     int spun_up;
@@ -39,7 +39,8 @@ typedef struct metrics {
     double td_pitch_rad;
 } metrics_t;
 
-void metrics_init(metrics_t *m);
+/* Zeroed metrics for a run whose brake reaches at most brake_force_cap_n. */
+void metrics_init(metrics_t *m, double brake_force_cap_n);
 
 /* Account one plant step of length dt_s that went from *before to *after
  * with diagnostics *aux, under pedal demand pedal (0..1). */

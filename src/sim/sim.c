@@ -189,8 +189,7 @@ static int setup(sim_run_ctx_t *c, const scenario_t *sc, char *err, size_t len)
         return fail(err, len, SIM_ERR_PLANT, "plant_init failed", plant_error_text(rc));
     }
     hwio_init(&c->hw, &c->plant);
-    metrics_init(&c->met);
-    c->met.brake_force_cap_n = sc->plant.brake.torque_capacity_nm / sc->plant.main_wheel.radius_m;
+    metrics_init(&c->met, sc->plant.brake.torque_capacity_nm / sc->plant.main_wheel.radius_m);
     return SIM_OK;
 }
 

@@ -27,15 +27,20 @@ static void run(const char *runway, const char *unit, sim_summary_t *out)
     test_run_scenario(path, out);
 }
 
+static void check_no_lock_efficiency(const char *runway, const sim_summary_t *on)
+{
+    assert_int_equal(on->stopped, 1);
+    assert_false(on->wheels_locked);
+    if (on->antiskid_efficiency < 0.90) {
+        fail_msg("%s: antiskid efficiency %.3f < 0.90", runway, on->antiskid_efficiency);
+    }
+}
+
 static void check_modulating_runway(const char *runway)
 {
     sim_summary_t on;
     run(runway, "on", &on);
-    assert_int_equal(on.stopped, 1);
-    assert_false(on.wheels_locked);
-    if (on.antiskid_efficiency < 0.90) {
-        fail_msg("%s: antiskid efficiency %.3f < 0.90", runway, on.antiskid_efficiency);
-    }
+    check_no_lock_efficiency(runway, &on);
 }
 
 static void test_SR_05_abs_on_damp_no_lock_efficiency(void **state)
@@ -62,7 +67,7 @@ static void test_SR_05_abs_on_dry_no_lock_near_ideal(void **state)
     sim_summary_t on, ideal;
     run("dry", "on", &on);
     run("dry", "ideal", &ideal);
-    check_modulating_runway("dry");
+    check_no_lock_efficiency("dry", &on);
     if (on.friction_utilisation < ideal.friction_utilisation - 0.06) {
         fail_msg("dry: friction utilisation %.3f vs ideal %.3f", on.friction_utilisation,
                  ideal.friction_utilisation);
