@@ -34,47 +34,24 @@
 
     predicate abs_params_ok(abs_params_t *p) = abs_io_ok(&p->io) && abs_thresholds_ok(p);
 
-    predicate abs_ring_ok(abs_state_t *s) =
-      \forall integer i; 0 <= i < ABS_RING_SIZE ==>
-        s->wheel_ring[i] <= s->wheel_max_pulses && s->nose_ring[i] <= s->nose_max_pulses;
-
-    predicate abs_speeds_ok(abs_state_t *s) =
-      0 <= s->wheel_mmps <= ABS_SPEED_MAX && 0 <= s->nose_mmps <= ABS_SPEED_MAX &&
-      0 <= s->ref_mmps <= ABS_SPEED_MAX;
-
     // sensor scaling derived at init: the 32-bit step arithmetic stays in range
-    predicate abs_scaling_ok(abs_state_t *s) =
-      4 <= s->window <= ABS_WINDOW_MAX &&
-      1 <= s->wheel_max_pulses <= 4096 && 1 <= s->nose_max_pulses <= 4096 &&
-      s->wheel_sum_max == s->window * s->wheel_max_pulses &&
-      s->nose_sum_max == s->window * s->nose_max_pulses &&
-      s->wheel_sum_max <= ABS_WINDOW_MAX * 4096 && s->nose_sum_max <= ABS_WINDOW_MAX * 4096 &&
-      s->wheel_scale_q8 <= 0xFFFFFF && s->nose_scale_q8 <= 0xFFFFFF &&
-      s->wheel_decel_k <= 2147483647 &&
-      s->wheel_sum_max * s->wheel_scale_q8 < 256 * (ABS_SPEED_MAX + 1) &&
-      s->nose_sum_max * s->nose_scale_q8 < 256 * (ABS_SPEED_MAX + 1) &&
-      s->wheel_sum_max * s->wheel_decel_k <= 2147483647;
+    predicate abs_scaling_vals(integer window, integer wmax, integer nmax, integer wsum,
+                               integer nsum, integer wscale, integer nscale, integer dk) =
+      4 <= window <= ABS_WINDOW_MAX &&
+      1 <= wmax <= 4096 && 1 <= nmax <= 4096 &&
+      wsum == window * wmax && nsum == window * nmax &&
+      wsum <= ABS_WINDOW_MAX * 4096 && nsum <= ABS_WINDOW_MAX * 4096 &&
+      wscale <= 0xFFFFFF && nscale <= 0xFFFFFF && dk <= 2147483647 &&
+      wsum * wscale < 256 * (ABS_SPEED_MAX + 1) &&
+      nsum * nscale < 256 * (ABS_SPEED_MAX + 1) &&
+      wsum * dk <= 2147483647;
 
     // rates, pressure scale and ramp derived at init
-    predicate abs_rates_ok(abs_state_t *s) =
-      1 <= s->ref_ramp_mmps <= 1000 &&
-      s->press_scale_q12 <= 65600 &&
-      1 <= s->drop_q8 <= ABS_CMD_Q8_MAX && 1 <= s->release_q8 <= ABS_CMD_Q8_MAX &&
-      1 <= s->reapply_q8 <= ABS_CMD_Q8_MAX && 1 <= s->apply_q8 <= ABS_CMD_Q8_MAX;
-
-    // the state invariant abs_step preserves
-    predicate abs_state_ok(abs_state_t *s) =
-      s->initialized == 1 &&
-      abs_scaling_ok(s) && abs_rates_ok(s) &&
-      s->head < ABS_RING_SIZE &&
-      s->last_wheel_pulses <= s->wheel_max_pulses &&
-      abs_ring_ok(s) && abs_speeds_ok(s) &&
-      s->cmd_q8 <= ABS_CMD_Q8_MAX && s->onset_dac <= ABS_DAC_MAX &&
-      s->reapply_target_dac <= ABS_DAC_MAX &&
-      s->hold_left <= s->hold_periods &&
-      s->wow <= 1 && s->spun_up <= 1 && s->decel_flag <= 1 && s->slip_flag <= 1 &&
-      s->lock_flag <= 1 && s->recovering <= 1 && s->modulating <= 1 &&
-      1 <= s->situation <= 10;
+    predicate abs_rates_vals(integer ramp, integer press, integer drop, integer release,
+                             integer reapply, integer apply) =
+      1 <= ramp <= 1000 && press <= 65600 &&
+      1 <= drop <= ABS_CMD_Q8_MAX && 1 <= release <= ABS_CMD_Q8_MAX &&
+      1 <= reapply <= ABS_CMD_Q8_MAX && 1 <= apply <= ABS_CMD_Q8_MAX;
 
     // pilot demand of a frame in DAC counts; an out-of-range pedal count is no demand (SR-10)
     logic integer abs_demand(abs_frame_t *in) =
@@ -89,5 +66,46 @@
     logic integer abs_slip(integer ref, integer wheel) =
       ref > wheel ? ((ref - wheel) * 1024) / ref : 0;
 */
+
+/* The state invariant abs_step preserves (SR-09) and its parts, over the
+ * fields of an abs_state_t *s.
+ *
+ * They are C macros that expand inside the annotations, not ACSL predicates,
+ * on purpose: WP's simplifier (Qed) resolves a field read through the stores
+ * of a function (a store to one field leaves another unchanged) only where
+ * the read stands in the goal itself, not inside an applied predicate, and
+ * z3, cvc4 and cvc5 time out on those frame arguments once the invariant's
+ * non-linear bounds are involved (docs/controller.md "Proofs"). Expanded,
+ * every unchanged field reads back as the same term and the non-linear
+ * bounds stay folded in the value predicates abs_scaling_vals and
+ * abs_rates_vals. The names are lower case because they stand for
+ * predicates in the contracts; they are never used in C code. */
+#define abs_scaling_ok(s)                                                                 \
+    abs_scaling_vals((s)->window, (s)->wheel_max_pulses, (s)->nose_max_pulses,            \
+                     (s)->wheel_sum_max, (s)->nose_sum_max, (s)->wheel_scale_q8,          \
+                     (s)->nose_scale_q8, (s)->wheel_decel_k)
+
+#define abs_rates_ok(s)                                                                   \
+    abs_rates_vals((s)->ref_ramp_mmps, (s)->press_scale_q12, (s)->drop_q8, (s)->release_q8, \
+                   (s)->reapply_q8, (s)->apply_q8)
+
+#define abs_ring_ok(s)                                                                    \
+    (\forall integer ring_i; 0 <= ring_i < ABS_RING_SIZE ==>                               \
+       0 <= (s)->wheel_ring[ring_i] <= (s)->wheel_max_pulses &&                           \
+       0 <= (s)->nose_ring[ring_i] <= (s)->nose_max_pulses)
+
+#define abs_speeds_ok(s)                                                                  \
+    (0 <= (s)->wheel_mmps <= ABS_SPEED_MAX && 0 <= (s)->nose_mmps <= ABS_SPEED_MAX &&     \
+     0 <= (s)->ref_mmps <= ABS_SPEED_MAX)
+
+#define abs_state_ok(s)                                                                   \
+    ((s)->initialized == 1 && abs_scaling_ok(s) && abs_rates_ok(s) &&                     \
+     (s)->head < ABS_RING_SIZE && (s)->last_wheel_pulses <= (s)->wheel_max_pulses &&      \
+     abs_ring_ok(s) && abs_speeds_ok(s) &&                                                \
+     (s)->cmd_q8 <= ABS_CMD_Q8_MAX && (s)->onset_dac <= ABS_DAC_MAX &&                    \
+     (s)->reapply_target_dac <= ABS_DAC_MAX && (s)->hold_left <= (s)->hold_periods &&     \
+     (s)->wow <= 1 && (s)->spun_up <= 1 && (s)->decel_flag <= 1 && (s)->slip_flag <= 1 && \
+     (s)->lock_flag <= 1 && (s)->recovering <= 1 && (s)->modulating <= 1 &&               \
+     1 <= (s)->situation <= 10)
 
 #endif /* SKIDPROOF_ABS_STATE_LOGIC_H */

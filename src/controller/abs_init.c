@@ -215,47 +215,6 @@ static int scaling_fits(uint64_t n, uint64_t wmax, uint64_t nmax, uint64_t wscal
     return 1;
 }
 
-/* Derives the sensor scaling of valid parameters into *s: pulse limits,
- * window sums, speed scales and the deceleration constant.
- * ABS_PARAM_SCALING if they do not fit the step's 32-bit arithmetic. */
-/*@ requires \valid(s) && \valid_read(p) && \separated(s, p);
-    requires abs_params_ok(p);
-    assigns s->window, s->wheel_max_pulses, s->nose_max_pulses, s->wheel_sum_max,
-            s->nose_sum_max, s->wheel_scale_q8, s->nose_scale_q8, s->wheel_decel_k;
-    ensures \result == ABS_PARAM_OK || \result == ABS_PARAM_SCALING;
-    ensures \result == ABS_PARAM_OK ==> abs_scaling_ok(s);
-*/
-static int derive_scaling(abs_state_t *s, const abs_params_t *p)
-{
-    /* derivation in 64-bit (init runs once; the step is 32-bit only) */
-    const uint64_t t = p->io.period_us;
-    const uint64_t n = p->window_periods;
-    const uint64_t wmax = max_pulses(p->sensor_max_mmps, p->io.wheel_pulses_per_rev,
-                                     p->io.wheel_radius_mm, t);
-    const uint64_t nmax = max_pulses(p->sensor_max_mmps, p->io.nose_pulses_per_rev,
-                                     p->io.nose_radius_mm, t);
-    const uint64_t wscale = speed_scale_q8(p->io.wheel_pulses_per_rev, p->io.wheel_radius_mm, n, t);
-    const uint64_t nscale = speed_scale_q8(p->io.nose_pulses_per_rev, p->io.nose_radius_mm, n, t);
-    const uint64_t dk = decel_k(p->io.wheel_pulses_per_rev, p->io.wheel_radius_mm, n, t);
-    if (scaling_fits(n, wmax, nmax, wscale, nscale, dk) == 0) {
-        return ABS_PARAM_SCALING;
-    }
-    //@ assert n * wmax <= 32 * 4096 && n * nmax <= 32 * 4096;
-    const uint64_t wsum = n * wmax;
-    const uint64_t nsum = n * nmax;
-    //@ assert wsum * wscale < 256 * (ABS_SPEED_MAX + 1) && nsum * nscale < 256 * (ABS_SPEED_MAX + 1);
-    //@ assert wsum * dk <= 2147483647;
-    s->window = (uint16_t)n;
-    s->wheel_max_pulses = (uint16_t)wmax;
-    s->nose_max_pulses = (uint16_t)nmax;
-    s->wheel_sum_max = (uint32_t)wsum;
-    s->nose_sum_max = (uint32_t)nsum;
-    s->wheel_scale_q8 = (uint32_t)wscale;
-    s->nose_scale_q8 = (uint32_t)nscale;
-    s->wheel_decel_k = (uint32_t)dk;
-    return ABS_PARAM_OK;
-}
-
 /* Whole control periods in ms milliseconds (rounded down). */
 /*@ requires ms <= 10000 && 500 <= t_us <= 10000;
     assigns \nothing;
@@ -280,24 +239,77 @@ static uint32_t ramp_per_period(uint32_t decel_mmps2, uint32_t t_us)
     return (decel_mmps2 * t_us + (uint32_t)(US_PER_S / 2u)) / (uint32_t)US_PER_S;
 }
 
-/* Derives the per-period rates, the pressure scale and the period counts. */
+/* Derives every per-period constant of valid parameters into *s: pulse
+ * limits, window sums, speed scales, the deceleration constant, the rates,
+ * the pressure scale and the period counts. ABS_PARAM_SCALING if the sensor
+ * scaling does not fit the step's 32-bit arithmetic.
+ * Values first, stores last: all of *p is read before the first store into
+ * *s, so the proof needs no frame argument between the two structs, and the
+ * invariant is shown on the values (abs_scaling_vals, abs_rates_vals). */
 /*@ requires \valid(s) && \valid_read(p) && \separated(s, p);
     requires abs_params_ok(p);
-    assigns s->ref_ramp_mmps, s->press_scale_q12, s->drop_q8, s->release_q8, s->reapply_q8,
+    assigns s->window, s->wheel_max_pulses, s->nose_max_pulses, s->wheel_sum_max,
+            s->nose_sum_max, s->wheel_scale_q8, s->nose_scale_q8, s->wheel_decel_k,
+            s->ref_ramp_mmps, s->press_scale_q12, s->drop_q8, s->release_q8, s->reapply_q8,
             s->apply_q8, s->spinup_periods, s->hold_periods;
-    ensures abs_rates_ok(s);
+    ensures \result == ABS_PARAM_OK || \result == ABS_PARAM_SCALING;
+    ensures \result == ABS_PARAM_OK ==> abs_scaling_ok(s) && abs_rates_ok(s);
 */
-static void derive_rates(abs_state_t *s, const abs_params_t *p)
+static int derive_constants(abs_state_t *s, const abs_params_t *p)
 {
+    /* derivation in 64-bit (init runs once; the step is 32-bit only) */
     const uint64_t t = p->io.period_us;
-    s->ref_ramp_mmps = ramp_per_period(p->ref_decel_limit_mmps2, p->io.period_us);
-    s->press_scale_q12 = (uint32_t)press_scale(p->io.pressure_full_scale_kpa, p->io.supply_kpa);
-    s->drop_q8 = (uint32_t)rate_q8(p->drop_rate_kpa_per_s, t, p->io.supply_kpa);
-    s->release_q8 = (uint32_t)rate_q8(p->release_rate_kpa_per_s, t, p->io.supply_kpa);
-    s->reapply_q8 = (uint32_t)rate_q8(p->reapply_rate_kpa_per_s, t, p->io.supply_kpa);
-    s->apply_q8 = (uint32_t)rate_q8(p->apply_rate_kpa_per_s, t, p->io.supply_kpa);
-    s->spinup_periods = (uint16_t)periods_of_ms(p->spinup_timeout_ms, p->io.period_us);
-    s->hold_periods = (uint16_t)periods_of_ms(p->hold_ms, p->io.period_us);
+    const uint64_t n = p->window_periods;
+    const uint64_t wmax = max_pulses(p->sensor_max_mmps, p->io.wheel_pulses_per_rev,
+                                     p->io.wheel_radius_mm, t);
+    const uint64_t nmax = max_pulses(p->sensor_max_mmps, p->io.nose_pulses_per_rev,
+                                     p->io.nose_radius_mm, t);
+    const uint64_t wscale = speed_scale_q8(p->io.wheel_pulses_per_rev, p->io.wheel_radius_mm, n, t);
+    const uint64_t nscale = speed_scale_q8(p->io.nose_pulses_per_rev, p->io.nose_radius_mm, n, t);
+    const uint64_t dk = decel_k(p->io.wheel_pulses_per_rev, p->io.wheel_radius_mm, n, t);
+    if (scaling_fits(n, wmax, nmax, wscale, nscale, dk) == 0) {
+        return ABS_PARAM_SCALING;
+    }
+    //@ assert n * wmax <= 32 * 4096 && n * nmax <= 32 * 4096;
+    const uint64_t wsum = n * wmax;
+    const uint64_t nsum = n * nmax;
+    //@ assert wsum * wscale < 256 * (ABS_SPEED_MAX + 1) && nsum * nscale < 256 * (ABS_SPEED_MAX + 1);
+    //@ assert wsum * dk <= 2147483647;
+    //@ assert abs_scaling_vals(n, wmax, nmax, wsum, nsum, wscale, nscale, dk);
+    /* *p is still unwritten: the reads below need no frame argument either */
+    const uint32_t ramp = ramp_per_period(p->ref_decel_limit_mmps2, p->io.period_us);
+    const uint64_t press = press_scale(p->io.pressure_full_scale_kpa, p->io.supply_kpa);
+    const uint64_t drop = rate_q8(p->drop_rate_kpa_per_s, t, p->io.supply_kpa);
+    const uint64_t release = rate_q8(p->release_rate_kpa_per_s, t, p->io.supply_kpa);
+    const uint64_t reapply = rate_q8(p->reapply_rate_kpa_per_s, t, p->io.supply_kpa);
+    const uint64_t apply = rate_q8(p->apply_rate_kpa_per_s, t, p->io.supply_kpa);
+    const uint32_t spinup = periods_of_ms(p->spinup_timeout_ms, p->io.period_us);
+    const uint32_t hold = periods_of_ms(p->hold_ms, p->io.period_us);
+    //@ assert abs_rates_vals(ramp, press, drop, release, reapply, apply);
+    s->window = (uint16_t)n;
+    s->wheel_max_pulses = (uint16_t)wmax;
+    s->nose_max_pulses = (uint16_t)nmax;
+    s->wheel_sum_max = (uint32_t)wsum;
+    s->nose_sum_max = (uint32_t)nsum;
+    s->wheel_scale_q8 = (uint32_t)wscale;
+    s->nose_scale_q8 = (uint32_t)nscale;
+    s->wheel_decel_k = (uint32_t)dk;
+    s->ref_ramp_mmps = ramp;
+    s->press_scale_q12 = (uint32_t)press;
+    s->drop_q8 = (uint32_t)drop;
+    s->release_q8 = (uint32_t)release;
+    s->reapply_q8 = (uint32_t)reapply;
+    s->apply_q8 = (uint32_t)apply;
+    s->spinup_periods = (uint16_t)spinup;
+    s->hold_periods = (uint16_t)hold;
+    /*@ assert stored_scaling: s->window == n && s->wheel_max_pulses == wmax &&
+               s->nose_max_pulses == nmax && s->wheel_sum_max == wsum &&
+               s->nose_sum_max == nsum && s->wheel_scale_q8 == wscale &&
+               s->nose_scale_q8 == nscale && s->wheel_decel_k == dk; */
+    /*@ assert stored_rates: s->ref_ramp_mmps == ramp && s->press_scale_q12 == press &&
+               s->drop_q8 == drop && s->release_q8 == release && s->reapply_q8 == reapply &&
+               s->apply_q8 == apply; */
+    return ABS_PARAM_OK;
 }
 
 /* Empty speed rings and the touchdown state of the situation logic. */
@@ -323,8 +335,8 @@ static void reset_dynamic(abs_state_t *s)
         loop variant ABS_RING_SIZE - i;
     */
     for (uint32_t i = 0u; i < ABS_RING_SIZE; i++) {
-        s->wheel_ring[i] = 0u;
-        s->nose_ring[i] = 0u;
+        s->wheel_ring[i] = 0;
+        s->nose_ring[i] = 0;
     }
     s->head = 0u;
     s->last_wheel_pulses = 0u;
@@ -369,12 +381,10 @@ int abs_init(abs_state_t *s, const abs_params_t *p)
     if (rc != ABS_PARAM_OK) {
         return rc;
     }
-    if (derive_scaling(s, p) != ABS_PARAM_OK) {
+    if (derive_constants(s, p) != ABS_PARAM_OK) {
         return ABS_PARAM_SCALING;
     }
-    derive_rates(s, p);
     reset_dynamic(s);
-    //@ assert abs_scaling_ok(s) && abs_rates_ok(s) && abs_ring_ok(s);
     s->initialized = 1u;
     return ABS_PARAM_OK;
 }

@@ -97,42 +97,110 @@ static int32_t window_decel(int32_t diff, uint32_t sum_max, uint32_t k)
     return diff * (int32_t)k;
 }
 
-/* Push one count per sensor and recompute the windowed speeds (sum over the
- * last N periods) and the deceleration (difference to the previous window). */
-/*@ requires \valid(s) && abs_state_ok(s);
+/* The new values of one period (the abs_state_t fields of the same names;
+ * head is the ring slot the new counts go into) and the pass-through
+ * decision. The measure and decide stages read the state and write only this
+ * local record, so none of their VCs holds a store into the state;
+ * store_state then writes it back in one place. */
+typedef struct abs_decision {
+    uint16_t head;
+    uint16_t wheel_pulses; /* the counts of this period (validated) */
+    uint16_t nose_pulses;
+    int32_t wheel_mmps;
+    int32_t nose_mmps;
+    int32_t decel_mmps2;
+    int32_t ref_mmps;
+    uint32_t cmd_q8;
+    uint16_t onset_dac;
+    uint16_t reapply_target_dac;
+    uint16_t hold_left;
+    uint16_t since_wow;
+    uint8_t wow;
+    uint8_t spun_up;
+    uint8_t passthrough; /* manual braking: disarmed, wheel sensor failed or low speed */
+    uint8_t modulating;
+    uint8_t lock_flag;
+    uint8_t decel_flag;
+    uint8_t slip_flag;
+    uint8_t recovering;
+    uint8_t situation;
+} abs_decision_t;
+
+/* Ranges of the decision record after each stage (macros, not predicates,
+ * for the reason given in spec/abs_state_logic.h). */
+#define abs_measure_ok(d, wheel_max, nose_max)                                            \
+    ((d)->head < ABS_RING_SIZE && (d)->wheel_pulses <= (wheel_max) &&                     \
+     (d)->nose_pulses <= (nose_max) && 0 <= (d)->wheel_mmps <= ABS_SPEED_MAX &&           \
+     0 <= (d)->nose_mmps <= ABS_SPEED_MAX)
+
+#define abs_mode_ok(d)                                                                    \
+    (0 <= (d)->ref_mmps <= ABS_SPEED_MAX && (d)->wow <= 1 && (d)->spun_up <= 1 &&         \
+     (d)->passthrough <= 1 &&                                                             \
+     (d)->modulating == ((d)->spun_up == 1 && (d)->passthrough == 0 ? 1 : 0) &&           \
+     (d)->lock_flag <= 1 && (d)->decel_flag <= 1 && (d)->slip_flag <= 1 &&                \
+     ((d)->modulating == 0 ==>                                                            \
+        (d)->lock_flag == 0 && (d)->decel_flag == 0 && (d)->slip_flag == 0) &&            \
+     ((d)->wow == 0 ==> (d)->spun_up == 0))
+
+#define abs_recovery_ok(d, hold_periods)                                                  \
+    ((d)->onset_dac <= ABS_DAC_MAX && (d)->recovering <= 1 && (d)->hold_left <= (hold_periods))
+
+#define abs_decision_ok(d, wheel_max, nose_max, hold_periods)                             \
+    (abs_measure_ok(d, wheel_max, nose_max) && abs_mode_ok(d) &&                          \
+     abs_recovery_ok(d, hold_periods) && (d)->cmd_q8 <= ABS_CMD_Q8_MAX &&                 \
+     (d)->reapply_target_dac <= ABS_DAC_MAX && 1 <= (d)->situation <= 10)
+
+/* Windowed speeds of this period: pulse sums over the last N periods (the
+ * new counts and the N-1 newest in the ring) and the deceleration (their
+ * difference to the N periods before). The ring is read, not written: the
+ * new counts go into slot d->head in store_state. With N <= 32 and 64 slots
+ * the 2N-1 counts read are never the slot being replaced. */
+/*@ requires \valid_read(s) && \valid(d) && \separated(s, d) && abs_state_ok(s);
     requires wheel_pulses <= s->wheel_max_pulses && nose_pulses <= s->nose_max_pulses;
-    assigns s->head, s->wheel_ring[0 .. ABS_RING_SIZE - 1], s->nose_ring[0 .. ABS_RING_SIZE - 1],
-            s->wheel_mmps, s->nose_mmps, s->decel_mmps2;
-    ensures abs_state_ok(s);
+    assigns d->head, d->wheel_pulses, d->nose_pulses, d->wheel_mmps, d->nose_mmps, d->decel_mmps2;
+    ensures abs_measure_ok(d, s->wheel_max_pulses, s->nose_max_pulses);
+    ensures d->head == (s->head + 1) % ABS_RING_SIZE;
+    ensures d->wheel_pulses == wheel_pulses && d->nose_pulses == nose_pulses;
 */
-static void update_speeds(abs_state_t *s, uint16_t wheel_pulses, uint16_t nose_pulses)
+static void measure_speeds(const abs_state_t *s, uint16_t wheel_pulses, uint16_t nose_pulses,
+                           abs_decision_t *d)
 {
-    const uint32_t head = (s->head + 1u) % ABS_RING_SIZE;
-    s->head = (uint16_t)head;
-    s->wheel_ring[head] = wheel_pulses;
-    s->nose_ring[head] = nose_pulses;
-    //@ assert abs_ring_ok(s);
+    const uint32_t last = s->head; /* slot of the newest count in the ring */
     const uint32_t n = s->window;
-    uint32_t wheel_new = 0u;
+    uint32_t wheel_new = wheel_pulses;
+    uint32_t nose_new = nose_pulses;
+    /*@ loop invariant 1 <= i <= n;
+        loop invariant wheel_new <= i * s->wheel_max_pulses && wheel_new <= i * 4096;
+        loop invariant nose_new <= i * s->nose_max_pulses && nose_new <= i * 4096;
+        loop assigns i, wheel_new, nose_new;
+        loop variant n - i;
+    */
+    for (uint32_t i = 1u; i < n; i++) {
+        /* age i: i - 1 slots behind the newest stored count */
+        const uint32_t k = (last + ABS_RING_SIZE + 1u - i) % ABS_RING_SIZE;
+        wheel_new += (uint32_t)s->wheel_ring[k];
+        nose_new += (uint32_t)s->nose_ring[k];
+    }
     uint32_t wheel_old = 0u;
-    uint32_t nose_new = 0u;
     /*@ loop invariant 0 <= i <= n;
-        loop invariant wheel_new <= i * s->wheel_max_pulses && wheel_old <= i * s->wheel_max_pulses;
-        loop invariant nose_new <= i * s->nose_max_pulses;
-        loop invariant wheel_new <= i * 4096 && wheel_old <= i * 4096 && nose_new <= i * 4096;
-        loop assigns i, wheel_new, wheel_old, nose_new;
+        loop invariant wheel_old <= i * s->wheel_max_pulses && wheel_old <= i * 4096;
+        loop assigns i, wheel_old;
         loop variant n - i;
     */
     for (uint32_t i = 0u; i < n; i++) {
-        const uint32_t k_new = (head + ABS_RING_SIZE - i) % ABS_RING_SIZE;
-        const uint32_t k_old = (head + ABS_RING_SIZE - n - i) % ABS_RING_SIZE;
-        wheel_new += s->wheel_ring[k_new];
-        wheel_old += s->wheel_ring[k_old];
-        nose_new += s->nose_ring[k_new];
+        /* age n + i <= 2N - 1 < ABS_RING_SIZE */
+        const uint32_t k = (last + ABS_RING_SIZE + 1u - n - i) % ABS_RING_SIZE;
+        wheel_old += (uint32_t)s->wheel_ring[k];
     }
-    s->wheel_mmps = windowed_speed(wheel_new, s->wheel_sum_max, s->wheel_scale_q8);
-    s->nose_mmps = windowed_speed(nose_new, s->nose_sum_max, s->nose_scale_q8);
-    s->decel_mmps2 = window_decel((int32_t)wheel_old - (int32_t)wheel_new, s->wheel_sum_max,
+    //@ assert s->wheel_sum_max == n * s->wheel_max_pulses && s->nose_sum_max == n * s->nose_max_pulses;
+    //@ assert wheel_new <= s->wheel_sum_max && wheel_old <= s->wheel_sum_max;
+    //@ assert nose_new <= s->nose_sum_max;
+    d->head = (uint16_t)((last + 1u) % ABS_RING_SIZE);
+    d->wheel_pulses = wheel_pulses;
+    d->nose_pulses = nose_pulses;
+    d->wheel_mmps = windowed_speed(wheel_new, s->wheel_sum_max, s->wheel_scale_q8);
+    d->nose_mmps = windowed_speed(nose_new, s->nose_sum_max, s->nose_scale_q8);
+    d->decel_mmps2 = window_decel((int32_t)wheel_old - (int32_t)wheel_new, s->wheel_sum_max,
                                   s->wheel_decel_k);
 }
 
@@ -289,52 +357,84 @@ static uint32_t clamp_to_demand(uint32_t cmd_q8, uint16_t demand)
     return (cmd_q8 > demand_q8) ? demand_q8 : cmd_q8;
 }
 
-/* The step reads the state, runs the one stage that writes memory (the
- * speed ring), computes every new value with the pure stages above and
- * writes the state back once: the VC stays a chain of scalar facts. */
-void abs_step(abs_state_t *s, const abs_params_t *p, const abs_frame_t *in, abs_output_t *out)
+/* Mode of the period: reference speed, touchdown latches (1E, 2E), manual
+ * braking, and the skid-detection flags with their hysteresis (3E-5E),
+ * which are reset outside modulation. [SR-05, SR-07] */
+/*@ requires \valid_read(s) && \valid_read(p) && \valid_read(v) && \valid(d);
+    requires \separated(d, s) && \separated(d, p) && \separated(d, v);
+    requires abs_params_ok(p) && abs_state_ok(s);
+    requires abs_measure_ok(d, s->wheel_max_pulses, s->nose_max_pulses);
+    requires v->wow <= 1 && v->armed <= 1 && v->wheel_valid <= 1 && v->nose_valid <= 1;
+    assigns d->ref_mmps, d->since_wow, d->wow, d->spun_up, d->passthrough, d->modulating,
+            d->lock_flag, d->decel_flag, d->slip_flag;
+    ensures abs_mode_ok(d) && d->wow == v->wow;
+    ensures v->armed == 0 || v->wheel_valid == 0 ==> d->passthrough == 1;
+    ensures SR_07_decel_set: s->decel_flag == 0 && d->decel_flag == 1 ==>
+              d->decel_mmps2 >= p->decel_enter_mmps2;
+    ensures SR_07_decel_clear: s->decel_flag == 1 && d->decel_flag == 0 ==>
+              d->decel_mmps2 < p->decel_exit_mmps2 || d->modulating == 0;
+    ensures SR_07_slip_set: s->slip_flag == 0 && d->slip_flag == 1 ==>
+              abs_slip(d->ref_mmps, d->wheel_mmps) >= p->slip_enter_q10;
+    ensures SR_07_slip_clear: s->slip_flag == 1 && d->slip_flag == 0 ==>
+              abs_slip(d->ref_mmps, d->wheel_mmps) < p->slip_exit_q10 || d->modulating == 0;
+*/
+static void decide_mode(const abs_state_t *s, const abs_params_t *p, const abs_inputs_t *v,
+                        abs_decision_t *d)
 {
-    abs_inputs_t v;
-    validate_inputs(in, s->wheel_max_pulses, s->nose_max_pulses, s->wow, s->last_wheel_pulses, &v);
-    update_speeds(s, v.wheel_pulses, v.nose_pulses);
-    const int32_t wheel = s->wheel_mmps;
-    const int32_t ref = reference_speed(s->ref_mmps, s->ref_ramp_mmps, wheel, s->nose_mmps,
-                                        v.nose_valid);
-    const uint16_t since_wow = next_since_wow(v.wow, s->since_wow);
-    const uint8_t spun_up = spinup_latch(v.wow, s->spun_up, since_wow, s->spinup_periods, wheel, ref,
-                                         p->spinup_speed_mmps, p->spinup_ratio_q10);
-
+    const int32_t wheel = d->wheel_mmps;
+    const int32_t ref = reference_speed(s->ref_mmps, s->ref_ramp_mmps, wheel, d->nose_mmps,
+                                        v->nose_valid);
+    const uint16_t since_wow = next_since_wow(v->wow, s->since_wow);
+    const uint8_t spun_up = spinup_latch(v->wow, s->spun_up, since_wow, s->spinup_periods, wheel,
+                                         ref, p->spinup_speed_mmps, p->spinup_ratio_q10);
     const uint8_t passthrough =
-        (v.armed == 0u || v.wheel_valid == 0u || ref < (int32_t)p->low_speed_mmps) ? 1u : 0u;
+        (v->armed == 0u || v->wheel_valid == 0u || ref < (int32_t)p->low_speed_mmps) ? 1u : 0u;
     /* spun_up implies weight on wheels (spinup_latch clears it airborne) */
     const uint8_t modulating = (spun_up != 0u && passthrough == 0u) ? 1u : 0u;
-
-    /* SR-05, SR-07: flags with hysteresis bands, reset outside modulation */
     uint8_t lock_flag = 0u;
     uint8_t decel_flag = 0u;
     uint8_t slip_flag = 0u;
     if (modulating != 0u) {
         lock_flag = abs_lock_flag(s->lock_flag, ref, wheel, (int32_t)p->lock_min_speed_mmps,
                                   (int32_t)p->lock_enter_ratio_q10, (int32_t)p->lock_exit_ratio_q10);
-        decel_flag = abs_hysteresis(s->decel_flag, s->decel_mmps2, (int32_t)p->decel_enter_mmps2,
+        decel_flag = abs_hysteresis(s->decel_flag, d->decel_mmps2, (int32_t)p->decel_enter_mmps2,
                                     (int32_t)p->decel_exit_mmps2);
-        slip_flag = abs_hysteresis(s->slip_flag, abs_slip_q10(ref, wheel), (int32_t)p->slip_enter_q10,
-                                   (int32_t)p->slip_exit_q10);
+        slip_flag = abs_hysteresis(s->slip_flag, abs_slip_q10(ref, wheel),
+                                   (int32_t)p->slip_enter_q10, (int32_t)p->slip_exit_q10);
     }
-    const uint8_t skid_prev = (s->decel_flag != 0u || s->slip_flag != 0u) ? 1u : 0u;
-    const uint8_t skid = (decel_flag != 0u || slip_flag != 0u) ? 1u : 0u;
+    d->ref_mmps = ref;
+    d->since_wow = since_wow;
+    d->wow = v->wow;
+    d->spun_up = spun_up;
+    d->passthrough = passthrough;
+    d->modulating = modulating;
+    d->lock_flag = lock_flag;
+    d->decel_flag = decel_flag;
+    d->slip_flag = slip_flag;
+}
 
-    /* skid onset remembers the pressure the wheel could not take and cancels
-     * a recovery; a cleared skid starts the hold (8E) and the re-apply (9E) */
-    const uint16_t cmd_dac = (uint16_t)(s->cmd_q8 / 256u);
+/* Skid onset remembers the pressure the wheel could not take and cancels a
+ * recovery; a cleared skid starts the hold (8E) and the re-apply (9E). */
+/*@ requires \valid_read(s) && \valid_read(v) && \valid(d);
+    requires \separated(d, s) && \separated(d, v);
+    requires abs_state_ok(s) && abs_mode_ok(d);
+    requires v->press_valid <= 1 && (v->press_valid == 1 ==> press_adc < ABS_ADC_MAX);
+    assigns d->onset_dac, d->recovering, d->hold_left;
+    ensures abs_recovery_ok(d, s->hold_periods);
+*/
+static void decide_recovery(const abs_state_t *s, const abs_inputs_t *v, uint16_t press_adc,
+                            abs_decision_t *d)
+{
+    const uint8_t skid_prev = (s->decel_flag != 0u || s->slip_flag != 0u) ? 1u : 0u;
+    const uint8_t skid = (d->decel_flag != 0u || d->slip_flag != 0u) ? 1u : 0u;
     uint16_t onset_dac = s->onset_dac;
     uint8_t recovering = 0u;
     uint16_t hold_left = 0u;
-    if (modulating != 0u) {
+    if (d->modulating != 0u) {
         recovering = s->recovering;
         hold_left = s->hold_left;
         if (skid != 0u && skid_prev == 0u) {
-            onset_dac = onset_pressure(cmd_dac, v.press_valid, in->brake_pressure_adc,
+            onset_dac = onset_pressure((uint16_t)(s->cmd_q8 / 256u), v->press_valid, press_adc,
                                        s->press_scale_q12);
             recovering = 0u;
             hold_left = 0u;
@@ -343,47 +443,124 @@ void abs_step(abs_state_t *s, const abs_params_t *p, const abs_frame_t *in, abs_
             hold_left = s->hold_periods;
         }
     }
+    d->onset_dac = onset_dac;
+    d->recovering = recovering;
+    d->hold_left = hold_left;
+}
 
-    const uint16_t init_dac = abs_scale_q10(onset_dac, p->drop_ratio_q10);
-    const uint16_t reapply_full = abs_scale_q10(onset_dac, p->reapply_ratio_q10);
-    const uint16_t reapply_dac = (reapply_full > v.demand_dac) ? v.demand_dac : reapply_full;
+/* Situation (1E-10E) and command of the period: the law of the situation,
+ * clamped to the pilot demand; 8E counts its hold down, 10E ends a recovery. */
+/*@ requires \valid_read(s) && \valid_read(p) && \valid_read(v) && \valid(d);
+    requires \separated(d, s) && \separated(d, p) && \separated(d, v);
+    requires abs_params_ok(p) && abs_state_ok(s);
+    requires abs_measure_ok(d, s->wheel_max_pulses, s->nose_max_pulses);
+    requires abs_mode_ok(d) && abs_recovery_ok(d, s->hold_periods) && d->wow == v->wow;
+    requires v->demand_dac <= ABS_DAC_MAX;
+    assigns d->reapply_target_dac, d->situation, d->cmd_q8, d->hold_left, d->recovering;
+    ensures abs_decision_ok(d, s->wheel_max_pulses, s->nose_max_pulses, s->hold_periods);
+    ensures SR_02_not_above_demand: d->cmd_q8 <= v->demand_dac * 256;
+    ensures SR_03_airborne_release: v->wow == 0 ==> d->situation == ABS_SIT_AIRBORNE && d->cmd_q8 == 0;
+    ensures SR_04_no_spinup_release: d->situation == ABS_SIT_NO_SPINUP ==> d->cmd_q8 == 0;
+    ensures SR_05_locked_release: d->lock_flag == 1 ==>
+              d->situation == ABS_SIT_LOCKED && d->cmd_q8 == 0;
+    ensures SR_06_skid_lowers: (d->decel_flag == 1 || d->slip_flag == 1) && s->cmd_q8 / 256 > 0 ==>
+              d->cmd_q8 / 256 < s->cmd_q8 / 256;
+    ensures SR_08_hold_no_change: d->situation == ABS_SIT_FINISH ==> d->cmd_q8 <= s->cmd_q8 &&
+              (d->cmd_q8 == s->cmd_q8 || d->cmd_q8 == v->demand_dac * 256);
+    ensures SR_08_reapply_progress: d->situation == ABS_SIT_SLOW_UP ==>
+              d->cmd_q8 >= s->cmd_q8 + s->reapply_q8 || d->cmd_q8 == d->reapply_target_dac * 256;
+    ensures SR_08_apply_progress: d->situation == ABS_SIT_INCREASE && d->modulating == 1 ==>
+              d->cmd_q8 >= s->cmd_q8 + s->apply_q8 || d->cmd_q8 == v->demand_dac * 256;
+    ensures SR_13_passthrough: d->passthrough == 1 && d->situation == ABS_SIT_INCREASE ==>
+              d->cmd_q8 == v->demand_dac * 256;
+*/
+static void decide_command(const abs_state_t *s, const abs_params_t *p, const abs_inputs_t *v,
+                           abs_decision_t *d)
+{
+    const uint8_t skid_prev = (s->decel_flag != 0u || s->slip_flag != 0u) ? 1u : 0u;
+    const uint8_t skid = (d->decel_flag != 0u || d->slip_flag != 0u) ? 1u : 0u;
+    const uint16_t cmd_dac = (uint16_t)(s->cmd_q8 / 256u);
+    const uint16_t init_dac = abs_scale_q10(d->onset_dac, p->drop_ratio_q10);
+    const uint16_t reapply_full = abs_scale_q10(d->onset_dac, p->reapply_ratio_q10);
+    const uint16_t reapply_dac = (reapply_full > v->demand_dac) ? v->demand_dac : reapply_full;
     const uint8_t above_init = (cmd_dac > init_dac) ? 1u : 0u;
-    const uint8_t holding = (hold_left > 0u) ? 1u : 0u;
+    const uint8_t holding = (d->hold_left > 0u) ? 1u : 0u;
     const uint8_t reapplying =
-        (recovering != 0u && s->cmd_q8 < (uint32_t)reapply_dac * 256u) ? 1u : 0u;
-
-    const uint8_t sit = abs_classify(v.wow, spun_up, passthrough, lock_flag, skid, skid_prev,
-                                     decel_flag, above_init, holding, reapplying);
-    const uint32_t law = command_law(sit, s->cmd_q8, passthrough, v.demand_dac, init_dac,
+        (d->recovering != 0u && s->cmd_q8 < (uint32_t)reapply_dac * 256u) ? 1u : 0u;
+    const uint8_t sit = abs_classify(d->wow, d->spun_up, d->passthrough, d->lock_flag, skid,
+                                     skid_prev, d->decel_flag, above_init, holding, reapplying);
+    const uint32_t law = command_law(sit, s->cmd_q8, d->passthrough, v->demand_dac, init_dac,
                                      reapply_dac, s->drop_q8, s->release_q8, s->reapply_q8,
                                      s->apply_q8);
     if (sit == ABS_SIT_FINISH) {
-        hold_left--; /* 8E counts its hold down */
+        d->hold_left = (uint16_t)(d->hold_left - 1u); /* 8E counts its hold down */
     } else if (sit == ABS_SIT_INCREASE) {
-        recovering = 0u; /* the 9E target is reached (or was never needed) */
+        d->recovering = 0u; /* the 9E target is reached (or was never needed) */
     }
-    const uint32_t cmd = clamp_to_demand(law, v.demand_dac);
+    d->reapply_target_dac = reapply_dac;
+    d->situation = sit;
+    d->cmd_q8 = clamp_to_demand(law, v->demand_dac);
+}
 
-    if (v.wheel_valid != 0u) {
-        s->last_wheel_pulses = v.wheel_pulses;
-    }
-    s->ref_mmps = ref;
-    s->since_wow = since_wow;
-    s->wow = v.wow;
-    s->spun_up = spun_up;
-    s->modulating = modulating;
-    s->lock_flag = lock_flag;
-    s->decel_flag = decel_flag;
-    s->slip_flag = slip_flag;
-    s->onset_dac = onset_dac;
-    s->recovering = recovering;
-    s->hold_left = hold_left;
-    s->reapply_target_dac = reapply_dac;
-    s->cmd_q8 = cmd;
-    s->situation = sit;
+/* Writes the period's values back into the state: the one place where the
+ * step stores into it (the new counts into ring slot d->head, then the
+ * scalars). */
+/*@ requires \valid(s) && \valid_read(d) && \separated(s, d);
+    requires abs_state_ok(s);
+    requires abs_decision_ok(d, s->wheel_max_pulses, s->nose_max_pulses, s->hold_periods);
+    assigns s->wheel_ring[d->head], s->nose_ring[d->head], s->head, s->last_wheel_pulses,
+            s->wheel_mmps, s->nose_mmps, s->decel_mmps2,
+            s->ref_mmps, s->since_wow, s->wow, s->spun_up, s->modulating, s->lock_flag,
+            s->decel_flag, s->slip_flag, s->onset_dac, s->recovering, s->hold_left,
+            s->reapply_target_dac, s->cmd_q8, s->situation;
+    ensures abs_state_ok(s);
+    ensures s->wheel_mmps == d->wheel_mmps && s->decel_mmps2 == d->decel_mmps2 &&
+            s->ref_mmps == d->ref_mmps && s->modulating == d->modulating &&
+            s->lock_flag == d->lock_flag && s->decel_flag == d->decel_flag &&
+            s->slip_flag == d->slip_flag && s->hold_left == d->hold_left &&
+            s->reapply_target_dac == d->reapply_target_dac && s->cmd_q8 == d->cmd_q8 &&
+            s->situation == d->situation;
+*/
+static void store_state(abs_state_t *s, const abs_decision_t *d)
+{
+    const abs_decision_t n = *d; /* read whole before the first store: no aliasing argument */
+    s->wheel_ring[n.head] = (int16_t)n.wheel_pulses;
+    s->nose_ring[n.head] = (int16_t)n.nose_pulses;
+    s->head = n.head;
+    /* a bad count arrives here as the last good one (validate_inputs) */
+    s->last_wheel_pulses = n.wheel_pulses;
+    s->wheel_mmps = n.wheel_mmps;
+    s->nose_mmps = n.nose_mmps;
+    s->decel_mmps2 = n.decel_mmps2;
+    s->ref_mmps = n.ref_mmps;
+    s->since_wow = n.since_wow;
+    s->wow = n.wow;
+    s->spun_up = n.spun_up;
+    s->modulating = n.modulating;
+    s->lock_flag = n.lock_flag;
+    s->decel_flag = n.decel_flag;
+    s->slip_flag = n.slip_flag;
+    s->onset_dac = n.onset_dac;
+    s->recovering = n.recovering;
+    s->hold_left = n.hold_left;
+    s->reapply_target_dac = n.reapply_target_dac;
+    s->cmd_q8 = n.cmd_q8;
+    s->situation = n.situation;
+}
 
-    out->valve_dac = (uint16_t)(cmd / 256u);
-    out->situation = sit;
+/* Every stage before store_state reads the state as it was at entry. */
+void abs_step(abs_state_t *s, const abs_params_t *p, const abs_frame_t *in, abs_output_t *out)
+{
+    abs_inputs_t v;
+    validate_inputs(in, s->wheel_max_pulses, s->nose_max_pulses, s->wow, s->last_wheel_pulses, &v);
+    abs_decision_t d;
+    measure_speeds(s, v.wheel_pulses, v.nose_pulses, &d);
+    decide_mode(s, p, &v, &d);
+    decide_recovery(s, &v, in->brake_pressure_adc, &d);
+    decide_command(s, p, &v, &d);
+    store_state(s, &d);
+    out->valve_dac = (uint16_t)(d.cmd_q8 / 256u);
+    out->situation = d.situation;
     out->faults = v.faults;
     out->antiskid_inop = (v.armed == 0u || v.wheel_valid == 0u) ? 1u : 0u;
 }

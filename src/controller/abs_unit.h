@@ -55,9 +55,13 @@ typedef struct abs_state {
     uint16_t hold_periods;
     uint16_t window;           /* = window_periods */
 
-    /* speed estimation: ring of the last ABS_RING_SIZE pulse counts */
-    uint16_t wheel_ring[ABS_RING_SIZE];
-    uint16_t nose_ring[ABS_RING_SIZE];
+    /* speed estimation: ring of the last ABS_RING_SIZE pulse counts
+     * (0..4096). int16_t, the one field type of its kind in the struct, so
+     * that WP's typed memory model keeps the rings in a memory chunk of their
+     * own: proofs about the scalar fields need no reasoning about ring
+     * writes at a variable index. */
+    int16_t wheel_ring[ABS_RING_SIZE];
+    int16_t nose_ring[ABS_RING_SIZE];
     uint16_t head;             /* index of the newest count, 0..ABS_RING_SIZE-1 */
     uint16_t last_wheel_pulses; /* last in-range count (fallback for a bad count) */
     int32_t wheel_mmps;        /* windowed wheel speed */
@@ -123,13 +127,13 @@ const char *abs_param_error_text(int code);
     ensures SR_06_skid_lowers: (s->decel_flag == 1 || s->slip_flag == 1) &&
               \old(s->cmd_q8) / 256 > 0 ==> out->valve_dac < \old(s->cmd_q8) / 256;
     ensures SR_07_decel_set_above_enter: \old(s->decel_flag) == 0 && s->decel_flag == 1 ==>
-              s->decel_mmps2 >= p->decel_enter_mmps2;
+              s->decel_mmps2 >= \old(p->decel_enter_mmps2);
     ensures SR_07_decel_clear_below_exit: \old(s->decel_flag) == 1 && s->decel_flag == 0 ==>
-              s->decel_mmps2 < p->decel_exit_mmps2 || s->modulating == 0;
+              s->decel_mmps2 < \old(p->decel_exit_mmps2) || s->modulating == 0;
     ensures SR_07_slip_set_above_enter: \old(s->slip_flag) == 0 && s->slip_flag == 1 ==>
-              abs_slip(s->ref_mmps, s->wheel_mmps) >= p->slip_enter_q10;
+              abs_slip(s->ref_mmps, s->wheel_mmps) >= \old(p->slip_enter_q10);
     ensures SR_07_slip_clear_below_exit: \old(s->slip_flag) == 1 && s->slip_flag == 0 ==>
-              abs_slip(s->ref_mmps, s->wheel_mmps) < p->slip_exit_q10 || s->modulating == 0;
+              abs_slip(s->ref_mmps, s->wheel_mmps) < \old(p->slip_exit_q10) || s->modulating == 0;
     ensures SR_08_hold_no_change: out->situation == ABS_SIT_FINISH ==>
               s->cmd_q8 <= \old(s->cmd_q8) && (s->cmd_q8 == \old(s->cmd_q8) || s->cmd_q8 == abs_demand(in) * 256);
     ensures SR_08_reapply_progress: out->situation == ABS_SIT_SLOW_UP ==>
