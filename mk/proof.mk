@@ -27,23 +27,11 @@ WP_COMMON     := -wp -wp-rte -warn-signed-overflow -warn-signed-downcast \
                  -wp-par $(WP_PAR) -wp-no-dynamic
 
 PROOF_MODULES += controller
-# abs_law.c: the pure laws. abs_init.c / abs_step.c: only the functions
-# listed in PROOF_controller_FCTS are in the gate (all their goals proved);
-# the compositions abs_init, derive_scaling, update_speeds and abs_step
-# carry full contracts but still have open goals (docs/controller.md
-# "Proofs": frame reasoning over the non-linear state invariant).
+# Every function of the unit is in the gate (no -wp-fct): the laws
+# (abs_law.c), init (abs_init.c) and the step with all its stages
+# (abs_step.c).
 PROOF_controller_SRCS  := src/controller/abs_law.c src/controller/abs_init.c src/controller/abs_step.c
-PROOF_controller_FCTS  := abs_pedal_to_dac,abs_slip_q10,abs_hysteresis,abs_lock_flag,abs_classify
-PROOF_controller_FCTS  := $(PROOF_controller_FCTS),abs_release_q8,abs_apply_q8,abs_scale_q10
-PROOF_controller_FCTS  := $(PROOF_controller_FCTS),abs_param_error_text,in_range_u32,check_io
-PROOF_controller_FCTS  := $(PROOF_controller_FCTS),check_thresholds,check_params,max_pulses
-PROOF_controller_FCTS  := $(PROOF_controller_FCTS),speed_scale_q8,rate_q8,decel_k,press_scale
-PROOF_controller_FCTS  := $(PROOF_controller_FCTS),scaling_fits,periods_of_ms,ramp_per_period
-PROOF_controller_FCTS  := $(PROOF_controller_FCTS),derive_rates,reset_dynamic
-PROOF_controller_FCTS  := $(PROOF_controller_FCTS),validate_inputs,windowed_speed,window_decel
-PROOF_controller_FCTS  := $(PROOF_controller_FCTS),reference_speed,next_since_wow,spinup_latch
-PROOF_controller_FCTS  := $(PROOF_controller_FCTS),onset_pressure,command_law,clamp_to_demand
-PROOF_controller_FLAGS := -cpp-extra-args="-Isrc/controller -Ispec" -wp-fct $(PROOF_controller_FCTS)
+PROOF_controller_FLAGS := -cpp-extra-args="-Isrc/controller -Ispec"
 
 # $(1) module, $(2) cache mode (update | offline)
 define proof_run

@@ -63,6 +63,11 @@
       (in->brake_pressure_adc >= ABS_ADC_MAX ? 4 : 0) +
       (in->pedal_adc > ABS_ADC_MAX || in->weight_on_wheels > 1 || in->abs_switch > 1 ? 8 : 0);
 
+    // SR-10: bit `bit` (a power of two) of a fault word is set; the same as
+    // (faults & bit) != 0 for faults >= 0, stated with division so that the
+    // provers need no bitwise theory
+    predicate abs_fault_set(integer faults, integer bit) = (faults / bit) % 2 == 1;
+
     logic integer abs_slip(integer ref, integer wheel) =
       ref > wheel ? ((ref - wheel) * 1024) / ref : 0;
 */

@@ -32,6 +32,12 @@ typedef struct abs_inputs {
     ensures v->nose_pulses == (in->nose_pulses <= nose_max ? in->nose_pulses : 0);
     ensures v->press_valid == (in->brake_pressure_adc < ABS_ADC_MAX ? 1 : 0);
     ensures SR_10_fault_bits: v->faults == abs_fault_bits(in, wheel_max, nose_max);
+    ensures SR_10_wheel_bit: abs_fault_set(v->faults, ABS_FAULT_WHEEL_SENSOR) <==> in->wheel_pulses > wheel_max;
+    ensures SR_10_nose_bit: abs_fault_set(v->faults, ABS_FAULT_NOSE_SENSOR) <==> in->nose_pulses > nose_max;
+    ensures SR_10_pressure_bit: abs_fault_set(v->faults, ABS_FAULT_PRESSURE_SENSOR) <==>
+              in->brake_pressure_adc >= ABS_ADC_MAX;
+    ensures SR_10_input_bit: abs_fault_set(v->faults, ABS_FAULT_INPUT_RANGE) <==>
+              (in->pedal_adc > ABS_ADC_MAX || in->weight_on_wheels > 1 || in->abs_switch > 1);
 */
 static void validate_inputs(const abs_frame_t *in, uint16_t wheel_max, uint16_t nose_max,
                             uint8_t last_wow, uint16_t last_wheel, abs_inputs_t *v)
@@ -307,15 +313,16 @@ static uint16_t onset_pressure(uint16_t cmd_dac, uint8_t press_valid, uint16_t a
       ensures \result == cmd_q8;
     behavior slow_up:
       assumes sit == ABS_SIT_SLOW_UP;
-      ensures cmd_q8 < reapply_dac * 256 ==>
-              \result == reapply_dac * 256 || \result == cmd_q8 + reapply_q8;
+      ensures cmd_q8 < reapply_dac * 256 ==> \result <= reapply_dac * 256 &&
+              (\result == reapply_dac * 256 || \result == cmd_q8 + reapply_q8);
       ensures cmd_q8 >= reapply_dac * 256 ==> \result == cmd_q8;
     behavior pass_through:
       assumes sit == ABS_SIT_INCREASE && passthrough == 1;
       ensures SR_13_unmodulated: \result == demand * 256;
     behavior increase:
       assumes sit == ABS_SIT_INCREASE && passthrough == 0;
-      ensures cmd_q8 < demand * 256 ==> \result == demand * 256 || \result == cmd_q8 + apply_q8;
+      ensures cmd_q8 < demand * 256 ==> \result <= demand * 256 &&
+              (\result == demand * 256 || \result == cmd_q8 + apply_q8);
       ensures cmd_q8 >= demand * 256 ==> \result == cmd_q8;
     complete behaviors;
     disjoint behaviors;
@@ -492,6 +499,10 @@ static void decide_command(const abs_state_t *s, const abs_params_t *p, const ab
     const uint32_t law = command_law(sit, s->cmd_q8, d->passthrough, v->demand_dac, init_dac,
                                      reapply_dac, s->drop_q8, s->release_q8, s->reapply_q8,
                                      s->apply_q8);
+    //@ assert reapply_entry: sit == ABS_SIT_SLOW_UP ==> reapplying == 1;
+    //@ assert reapply_below: reapplying == 1 ==> s->cmd_q8 < reapply_dac * 256;
+    /*@ assert reapply_law: sit == ABS_SIT_SLOW_UP ==> law <= reapply_dac * 256 &&
+               (law == reapply_dac * 256 || law == s->cmd_q8 + s->reapply_q8); */
     if (sit == ABS_SIT_FINISH) {
         d->hold_left = (uint16_t)(d->hold_left - 1u); /* 8E counts its hold down */
     } else if (sit == ABS_SIT_INCREASE) {
@@ -502,28 +513,40 @@ static void decide_command(const abs_state_t *s, const abs_params_t *p, const ab
     d->cmd_q8 = clamp_to_demand(law, v->demand_dac);
 }
 
-/* Writes the period's values back into the state: the one place where the
- * step stores into it (the new counts into ring slot d->head, then the
- * scalars). */
-/*@ requires \valid(s) && \valid_read(d) && \separated(s, d);
+/* Writes the period's values back into the state and the output frame: the
+ * one place where the step stores (the new counts into ring slot d->head,
+ * then the scalars). Its postconditions restate what it wrote, at entry
+ * values of the records (\old), which is what abs_step's proof composes. */
+/*@ requires \valid(s) && \valid(out) && \valid_read(d) && \valid_read(v);
+    requires \separated(s, out, d, v);
     requires abs_state_ok(s);
     requires abs_decision_ok(d, s->wheel_max_pulses, s->nose_max_pulses, s->hold_periods);
     assigns s->wheel_ring[d->head], s->nose_ring[d->head], s->head, s->last_wheel_pulses,
             s->wheel_mmps, s->nose_mmps, s->decel_mmps2,
             s->ref_mmps, s->since_wow, s->wow, s->spun_up, s->modulating, s->lock_flag,
             s->decel_flag, s->slip_flag, s->onset_dac, s->recovering, s->hold_left,
-            s->reapply_target_dac, s->cmd_q8, s->situation;
+            s->reapply_target_dac, s->cmd_q8, s->situation, *out;
     ensures abs_state_ok(s);
-    ensures s->wheel_mmps == d->wheel_mmps && s->decel_mmps2 == d->decel_mmps2 &&
-            s->ref_mmps == d->ref_mmps && s->modulating == d->modulating &&
-            s->lock_flag == d->lock_flag && s->decel_flag == d->decel_flag &&
-            s->slip_flag == d->slip_flag && s->hold_left == d->hold_left &&
-            s->reapply_target_dac == d->reapply_target_dac && s->cmd_q8 == d->cmd_q8 &&
-            s->situation == d->situation;
+    ensures s->wheel_max_pulses == \old(s->wheel_max_pulses) &&
+            s->nose_max_pulses == \old(s->nose_max_pulses) &&
+            s->hold_periods == \old(s->hold_periods) &&
+            s->reapply_q8 == \old(s->reapply_q8) && s->apply_q8 == \old(s->apply_q8);
+    ensures s->wheel_mmps == \old(d->wheel_mmps) && s->decel_mmps2 == \old(d->decel_mmps2) &&
+            s->ref_mmps == \old(d->ref_mmps) && s->modulating == \old(d->modulating) &&
+            s->lock_flag == \old(d->lock_flag) && s->decel_flag == \old(d->decel_flag) &&
+            s->slip_flag == \old(d->slip_flag) && s->hold_left == \old(d->hold_left) &&
+            s->reapply_target_dac == \old(d->reapply_target_dac) &&
+            s->cmd_q8 == \old(d->cmd_q8) && s->situation == \old(d->situation);
+    ensures out->valve_dac == \old(d->cmd_q8) / 256 && out->situation == \old(d->situation) &&
+            out->faults == \old(v->faults) &&
+            out->antiskid_inop == (\old(v->armed) == 0 || \old(v->wheel_valid) == 0 ? 1 : 0);
 */
-static void store_state(abs_state_t *s, const abs_decision_t *d)
+static void store_state(abs_state_t *s, abs_output_t *out, const abs_decision_t *d,
+                        const abs_inputs_t *v)
 {
-    const abs_decision_t n = *d; /* read whole before the first store: no aliasing argument */
+    /* read both records whole before the first store: no aliasing argument */
+    const abs_decision_t n = *d;
+    const abs_inputs_t in = *v;
     s->wheel_ring[n.head] = (int16_t)n.wheel_pulses;
     s->nose_ring[n.head] = (int16_t)n.nose_pulses;
     s->head = n.head;
@@ -546,6 +569,10 @@ static void store_state(abs_state_t *s, const abs_decision_t *d)
     s->reapply_target_dac = n.reapply_target_dac;
     s->cmd_q8 = n.cmd_q8;
     s->situation = n.situation;
+    out->valve_dac = (uint16_t)(n.cmd_q8 / 256u);
+    out->situation = n.situation;
+    out->faults = in.faults;
+    out->antiskid_inop = (in.armed == 0u || in.wheel_valid == 0u) ? 1u : 0u;
 }
 
 /* Every stage before store_state reads the state as it was at entry. */
@@ -558,9 +585,5 @@ void abs_step(abs_state_t *s, const abs_params_t *p, const abs_frame_t *in, abs_
     decide_mode(s, p, &v, &d);
     decide_recovery(s, &v, in->brake_pressure_adc, &d);
     decide_command(s, p, &v, &d);
-    store_state(s, &d);
-    out->valve_dac = (uint16_t)(d.cmd_q8 / 256u);
-    out->situation = d.situation;
-    out->faults = v.faults;
-    out->antiskid_inop = (v.armed == 0u || v.wheel_valid == 0u) ? 1u : 0u;
+    store_state(s, out, &d, &v);
 }

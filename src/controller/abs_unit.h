@@ -107,7 +107,10 @@ int abs_init(abs_state_t *s, const abs_params_t *p);
 const char *abs_param_error_text(int code);
 
 /* One control period. The properties that span periods follow from these
- * per-period ones by induction (docs/controller.md, spec/requirements.md). */
+ * per-period ones by induction (docs/controller.md, spec/requirements.md).
+ * The frame and the parameters are read-only: the postconditions read them
+ * at entry (\old), which is the same value and spares the proof a frame
+ * argument. */
 /*@ requires \valid(s) && \valid_read(p) && \valid_read(in) && \valid(out);
     requires \separated(s, p, in, out);
     requires abs_params_ok(p);
@@ -116,10 +119,10 @@ const char *abs_param_error_text(int code);
     ensures SR_09_state_invariant: abs_state_ok(s);
     ensures SR_09_one_situation: 1 <= out->situation <= 10 && s->situation == out->situation;
     ensures out->valve_dac == s->cmd_q8 / 256;
-    ensures SR_02_not_above_demand: out->valve_dac <= abs_demand(in) && out->valve_dac <= ABS_DAC_MAX;
-    ensures SR_01_no_demand_no_brake: abs_demand(in) == 0 ==> out->valve_dac == 0;
-    ensures SR_03_airborne_release: (in->weight_on_wheels == 0 ||
-              (in->weight_on_wheels > 1 && \old(s->wow) == 0)) ==>
+    ensures SR_02_not_above_demand: out->valve_dac <= \old(abs_demand(in)) && out->valve_dac <= ABS_DAC_MAX;
+    ensures SR_01_no_demand_no_brake: \old(abs_demand(in)) == 0 ==> out->valve_dac == 0;
+    ensures SR_03_airborne_release: (\old(in->weight_on_wheels) == 0 ||
+              (\old(in->weight_on_wheels) > 1 && \old(s->wow) == 0)) ==>
               out->situation == ABS_SIT_AIRBORNE && out->valve_dac == 0;
     ensures SR_04_no_spinup_release: out->situation == ABS_SIT_NO_SPINUP ==> out->valve_dac == 0;
     ensures SR_05_locked_release: s->lock_flag == 1 ==>
@@ -135,27 +138,27 @@ const char *abs_param_error_text(int code);
     ensures SR_07_slip_clear_below_exit: \old(s->slip_flag) == 1 && s->slip_flag == 0 ==>
               abs_slip(s->ref_mmps, s->wheel_mmps) < \old(p->slip_exit_q10) || s->modulating == 0;
     ensures SR_08_hold_no_change: out->situation == ABS_SIT_FINISH ==>
-              s->cmd_q8 <= \old(s->cmd_q8) && (s->cmd_q8 == \old(s->cmd_q8) || s->cmd_q8 == abs_demand(in) * 256);
+              s->cmd_q8 <= \old(s->cmd_q8) && (s->cmd_q8 == \old(s->cmd_q8) || s->cmd_q8 == \old(abs_demand(in)) * 256);
     ensures SR_08_reapply_progress: out->situation == ABS_SIT_SLOW_UP ==>
               s->cmd_q8 >= \old(s->cmd_q8) + s->reapply_q8 || s->cmd_q8 == s->reapply_target_dac * 256;
     ensures SR_08_apply_progress: out->situation == ABS_SIT_INCREASE && s->modulating == 1 ==>
-              s->cmd_q8 >= \old(s->cmd_q8) + s->apply_q8 || s->cmd_q8 == abs_demand(in) * 256;
+              s->cmd_q8 >= \old(s->cmd_q8) + s->apply_q8 || s->cmd_q8 == \old(abs_demand(in)) * 256;
     ensures SR_08_hold_bounded: s->hold_left <= s->hold_periods;
-    ensures SR_10_fault_discretes: out->faults == abs_fault_bits(in, s->wheel_max_pulses, s->nose_max_pulses);
-    ensures SR_10_wheel_fault: in->wheel_pulses > s->wheel_max_pulses ==>
-              (out->faults & ABS_FAULT_WHEEL_SENSOR) != 0 && out->antiskid_inop == 1 && s->modulating == 0;
-    ensures SR_10_nose_fault: in->nose_pulses > s->nose_max_pulses ==>
-              (out->faults & ABS_FAULT_NOSE_SENSOR) != 0;
-    ensures SR_10_pressure_fault: in->brake_pressure_adc >= ABS_ADC_MAX ==>
-              (out->faults & ABS_FAULT_PRESSURE_SENSOR) != 0;
-    ensures SR_10_input_fault: (in->pedal_adc > ABS_ADC_MAX || in->weight_on_wheels > 1 ||
-              in->abs_switch > 1) ==> (out->faults & ABS_FAULT_INPUT_RANGE) != 0;
-    ensures SR_10_no_false_fault: (in->wheel_pulses <= s->wheel_max_pulses &&
-              in->nose_pulses <= s->nose_max_pulses && in->brake_pressure_adc < ABS_ADC_MAX &&
-              in->pedal_adc <= ABS_ADC_MAX && in->weight_on_wheels <= 1 && in->abs_switch <= 1) ==>
+    ensures SR_10_fault_discretes: out->faults == \old(abs_fault_bits(in, s->wheel_max_pulses, s->nose_max_pulses));
+    ensures SR_10_wheel_fault: \old(in->wheel_pulses) > s->wheel_max_pulses ==>
+              abs_fault_set(out->faults, ABS_FAULT_WHEEL_SENSOR) && out->antiskid_inop == 1 && s->modulating == 0;
+    ensures SR_10_nose_fault: \old(in->nose_pulses) > s->nose_max_pulses ==>
+              abs_fault_set(out->faults, ABS_FAULT_NOSE_SENSOR);
+    ensures SR_10_pressure_fault: \old(in->brake_pressure_adc) >= ABS_ADC_MAX ==>
+              abs_fault_set(out->faults, ABS_FAULT_PRESSURE_SENSOR);
+    ensures SR_10_input_fault: (\old(in->pedal_adc) > ABS_ADC_MAX || \old(in->weight_on_wheels) > 1 ||
+              \old(in->abs_switch) > 1) ==> abs_fault_set(out->faults, ABS_FAULT_INPUT_RANGE);
+    ensures SR_10_no_false_fault: (\old(in->wheel_pulses) <= s->wheel_max_pulses &&
+              \old(in->nose_pulses) <= s->nose_max_pulses && \old(in->brake_pressure_adc) < ABS_ADC_MAX &&
+              \old(in->pedal_adc) <= ABS_ADC_MAX && \old(in->weight_on_wheels) <= 1 && \old(in->abs_switch) <= 1) ==>
               out->faults == 0;
-    ensures SR_13_disarmed_passthrough: in->abs_switch != 1 && out->situation == ABS_SIT_INCREASE ==>
-              out->valve_dac == abs_demand(in) && out->antiskid_inop == 1;
+    ensures SR_13_disarmed_passthrough: \old(in->abs_switch) != 1 && out->situation == ABS_SIT_INCREASE ==>
+              out->valve_dac == \old(abs_demand(in)) && out->antiskid_inop == 1;
 */
 void abs_step(abs_state_t *s, const abs_params_t *p, const abs_frame_t *in,
               abs_output_t *out);
