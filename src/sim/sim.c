@@ -116,6 +116,22 @@ static void fill_row(const sim_run_ctx_t *c, sim_trace_row_t *r)
     r->situation = c->out.situation;
     r->faults = c->out.faults;
     r->weight_on_wheels = c->wow;
+    r->unit_decel_mps2 = 0.0;
+    r->unit_slip = 0.0;
+    r->decel_flag = 0u;
+    r->slip_flag = 0u;
+    r->modulating = 0u;
+    if (c->sc->abs_unit == SIM_ABS_ON) {
+        const abs_state_t *u = &c->unit;
+        r->unit_decel_mps2 = (double)u->decel_mmps2 * 1e-3;
+        /* abs_slip of the unit's spec: (ref - wheel) / ref, 0 when not slower */
+        r->unit_slip = (u->ref_mmps > u->wheel_mmps)
+                           ? (double)(u->ref_mmps - u->wheel_mmps) / (double)u->ref_mmps
+                           : 0.0;
+        r->decel_flag = u->decel_flag;
+        r->slip_flag = u->slip_flag;
+        r->modulating = u->modulating;
+    }
 }
 
 /* The unit's decision for the coming period. */

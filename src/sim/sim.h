@@ -52,6 +52,12 @@ typedef struct sim_trace_row {
     uint32_t situation;            /* 1..10 = 1E..10E, 0 for off/ideal */
     uint32_t faults;               /* ABS_FAULT_* bits reported by the unit */
     uint32_t weight_on_wheels;     /* WOW discrete as sent to the unit */
+    /* the unit's own view (abs_unit = on; 0 otherwise), for SR-07 in closed loop */
+    double unit_decel_mps2;        /* wheel-surface deceleration the unit measured */
+    double unit_slip;              /* slip of the unit's wheel speed against its reference */
+    uint32_t decel_flag;           /* 4E flag after the period */
+    uint32_t slip_flag;            /* 5E flag after the period */
+    uint32_t modulating;           /* the skid logic ran this period */
 } sim_trace_row_t;
 
 typedef enum sim_col_type { SIM_COL_DOUBLE = 0, SIM_COL_U32 = 1 } sim_col_type_t;

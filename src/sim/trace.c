@@ -34,6 +34,11 @@ const sim_trace_column_t sim_trace_columns[] = {
     COL_U(situation, "1"),
     COL_U(faults, "1"),
     COL_U(weight_on_wheels, "1"),
+    COL_D(unit_decel_mps2, "m/s^2"),
+    COL_D(unit_slip, "1"),
+    COL_U(decel_flag, "1"),
+    COL_U(slip_flag, "1"),
+    COL_U(modulating, "1"),
 };
 
 const size_t sim_trace_column_count = sizeof sim_trace_columns / sizeof sim_trace_columns[0];

@@ -41,6 +41,9 @@ typedef struct monitor {
     double prev_cmd_pa;
     int prev_situation;
     double prev_pedal;
+    uint32_t prev_decel_flag;
+    uint32_t prev_slip_flag;
+    long sr07_changes;   /* flag transitions checked */
     char failure[512];   /* first violation, empty if none */
 } monitor_t;
 
@@ -133,6 +136,34 @@ static int on_row(const sim_trace_row_t *r, void *ctx)
             return violation(m, r, "SR-13: disarmed but the pedal does not pass through");
         }
     }
+    /* SR-07: a skid flag is set only at or above its band's entry threshold
+     * and cleared only below its exit threshold (or when the skid logic
+     * stops running), on the unit's own measured values; its Q10 slip is the
+     * floor of 1024 x the exact ratio */
+    const abs_params_t *ap = &m->sc->abs;
+    if (m->has_prev && r->decel_flag != m->prev_decel_flag) {
+        m->sr07_changes++;
+        double dec_mmps2 = floor(r->unit_decel_mps2 * 1e3 + 0.5); /* integer mm/s^2 */
+        if (r->decel_flag == 1u && dec_mmps2 < (double)ap->decel_enter_mmps2) {
+            return violation(m, r, "SR-07: 4E flag set below decel_enter");
+        }
+        if (r->decel_flag == 0u && r->modulating == 1u &&
+            dec_mmps2 >= (double)ap->decel_exit_mmps2) {
+            return violation(m, r, "SR-07: 4E flag cleared at or above decel_exit");
+        }
+    }
+    if (m->has_prev && r->slip_flag != m->prev_slip_flag) {
+        m->sr07_changes++;
+        double slip_q10 = r->unit_slip * 1024.0;
+        if (r->slip_flag == 1u && slip_q10 < (double)ap->slip_enter_q10) {
+            return violation(m, r, "SR-07: 5E flag set below slip_enter");
+        }
+        if (r->slip_flag == 0u && r->modulating == 1u && slip_q10 >= (double)ap->slip_exit_q10 + 1.0) {
+            return violation(m, r, "SR-07: 5E flag cleared at or above slip_exit");
+        }
+    }
+    m->prev_decel_flag = r->decel_flag;
+    m->prev_slip_flag = r->slip_flag;
     m->prev_pedal = r->pedal_demand;
     m->has_prev = 1;
     m->prev_cmd_pa = r->valve_command_pa;
@@ -153,7 +184,7 @@ static int cmp_str(const void *a, const void *b)
 
 /* Run every scenarios/NAME_on.ini under the monitor; fail on the first
  * violation with the scenario and the row that broke it. */
-static void run_all(long *sr06_rows, long *sr10_rows, long *sr13_rows)
+static void run_all(long *sr06_rows, long *sr07_changes, long *sr10_rows, long *sr13_rows)
 {
     static char names[MAX_SCENARIOS][256];
     const char *sorted[MAX_SCENARIOS];
@@ -174,6 +205,7 @@ static void run_all(long *sr06_rows, long *sr10_rows, long *sr13_rows)
     assert_true(count >= 4); /* the four runways at least */
     qsort(sorted, count, sizeof sorted[0], cmp_str);
     *sr06_rows = 0;
+    *sr07_changes = 0;
     *sr10_rows = 0;
     *sr13_rows = 0;
     for (size_t i = 0; i < count; ++i) {
@@ -205,6 +237,7 @@ static void run_all(long *sr06_rows, long *sr10_rows, long *sr13_rows)
         assert_true(m.sr03_checked > 0); /* each run starts airborne */
         assert_true(m.sr01_checked > 0); /* and before the pedal is pressed */
         *sr06_rows += m.sr06_checked;
+        *sr07_changes += m.sr07_changes;
         *sr10_rows += m.sr10_fault_rows;
         *sr13_rows += m.sr13_checked;
         print_message("%-36s rows %6ld  skid rows %5ld  longest recovery %.3f s (bound %.3f s)\n",
@@ -212,15 +245,17 @@ static void run_all(long *sr06_rows, long *sr10_rows, long *sr13_rows)
     }
 }
 
-static void test_SR_01_SR_02_SR_03_SR_04_SR_05_SR_06_SR_08_SR_09_SR_10_SR_13_closed_loop_monitor(void **state)
+static void test_SR_01_SR_02_SR_03_SR_04_SR_05_SR_06_SR_07_SR_08_SR_09_SR_10_SR_13_closed_loop_monitor(void **state)
 {
     (void)state;
     long sr06_rows;
+    long sr07_changes;
     long sr10_rows;
     long sr13_rows;
-    run_all(&sr06_rows, &sr10_rows, &sr13_rows);
+    run_all(&sr06_rows, &sr07_changes, &sr10_rows, &sr13_rows);
     /* the campaign must really exercise the skid, fault and disarm predicates */
     assert_true(sr06_rows > 0);
+    assert_true(sr07_changes > 0);
     assert_true(sr10_rows > 0);
     assert_true(sr13_rows > 0);
 }
@@ -255,7 +290,7 @@ static void test_SR_11_simulator_refuses_invalid_abs_parameters(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_SR_01_SR_02_SR_03_SR_04_SR_05_SR_06_SR_08_SR_09_SR_10_SR_13_closed_loop_monitor),
+        cmocka_unit_test(test_SR_01_SR_02_SR_03_SR_04_SR_05_SR_06_SR_07_SR_08_SR_09_SR_10_SR_13_closed_loop_monitor),
         cmocka_unit_test(test_SR_11_simulator_refuses_invalid_abs_parameters),
     };
     return cmocka_run_group_tests_name("sr_monitor", tests, NULL, NULL);
