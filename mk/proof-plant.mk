@@ -56,7 +56,11 @@ PLANT_SPACE := $(PLANT_EMPTY) $(PLANT_EMPTY)
 PROOF_plant-ieee_FLAGS += -wp-fct $(subst $(PLANT_SPACE),$(PLANT_COMMA),$(strip $(PLANT_IEEE_FCTS)))
 
 PROOF_plant-real_SRCS  := $(PLANT_PROOF_SRCS)
-PROOF_plant-real_FLAGS := $(PLANT_CPP) $(PLANT_WP_BASE) -wp-rte -wp-smoke-tests \
+# PLANT_PROOF_REAL: the real-valued models of friction_real.h / strut_real.h
+# and the clauses that say the code computes them (PR-01 shape, PR-04
+# stages); true only when doubles are reals, so read by this module alone.
+PLANT_REAL_CPP   := -cpp-extra-args="-Isrc/plant -DPLANT_PROOF_REAL"
+PROOF_plant-real_FLAGS := $(PLANT_REAL_CPP) $(PLANT_WP_BASE) -wp-rte -wp-smoke-tests \
                           -wp-model typed+real -wp-prop=-finite_d_exact -wp-prover cvc5,cvc4 -wp-timeout 10 -wp-par 2
 PROOF_plant-real_MODEL := typed+real (fallback)
 

@@ -24,6 +24,13 @@ double slip_of(double ground_speed_mps, double wheel_speed_mps, double guard_mps
     return clampd((ground_speed_mps - wheel_speed_mps) / den, -1.0, 1.0);
 }
 
+#ifdef PLANT_PROOF_REAL
+/* typed+real only (friction.h): shape_pos is the real formula pr_shape_pos */
+#define SHAPE_POS_REAL ensures shape_model: \result == pr_shape_pos(a, sp, r);
+#else
+#define SHAPE_POS_REAL
+#endif
+
 /* Normalised shape on |s| in [0, 1]. */
 /*@ requires \is_finite(a) && 0.0 <= a <= 1.0;
     requires \is_finite(sp) && 0.01 <= sp <= 0.5;
@@ -32,6 +39,7 @@ double slip_of(double ground_speed_mps, double wheel_speed_mps, double guard_mps
     ensures shape_finite: \is_finite(\result);
     ensures shape_zero: a == 0.0 ==> \result == 0.0;
     ensures shape_peak: a == sp ==> \result == 1.0;
+    SHAPE_POS_REAL
 */
 static double shape_pos(double a, double sp, double r)
 {
@@ -40,6 +48,10 @@ static double shape_pos(double a, double sp, double r)
         return 2.0 * u / (1.0 + u * u);
     }
     double w = clampd((a - sp) / (1.0 - sp), 0.0, 1.0);
+#ifdef PLANT_PROOF_REAL
+    /*@ assert shape_w_model: w == pr_shape_w(a, sp); */
+    /*@ assert shape_fall_model: 1.0 - (1.0 - r) * w * w * (3.0 - 2.0 * w) == pr_mu_fall(w, r); */
+#endif
     return 1.0 - (1.0 - r) * w * w * (3.0 - 2.0 * w);
 }
 

@@ -11,6 +11,38 @@
 #include "plant_acsl.h"
 #include "plant_params.h"
 
+/* PR-01 shape over the reals: the typed+real module (plant-real, which
+ * defines PLANT_PROOF_REAL) proves that mu_shape returns the real formula
+ * pr_mu_shape of friction_real.h and that this formula rises on
+ * [-slip_peak, slip_peak] and falls in |slip| beyond the peak. Under IEEE
+ * rounding "\result == the real formula" is false, so plant-ieee, Eva and
+ * E-ACSL must never read these clauses: without the macro they are empty.
+ * PR_01_rising / PR_01_falling compare the result at slip with the shape
+ * at any second slip a on the same side of the peak. */
+#ifdef PLANT_PROOF_REAL
+#include "friction_real.h"
+#define PR_01_MU_SHAPE_REAL                                                                      \
+    ensures PR_01_mu_shape_model: \result == pr_mu_shape(slip, slip_peak, locked_ratio);        \
+    ensures PR_01_rising: \forall real a; -slip_peak <= a <= slip <= slip_peak ==>              \
+        pr_mu_shape(a, slip_peak, locked_ratio) <= \result;                                     \
+    ensures PR_01_falling: \forall real a;                                                      \
+        (slip_peak <= a <= slip ==> \result <= pr_mu_shape(a, slip_peak, locked_ratio)) &&      \
+        (slip <= a <= -slip_peak ==> pr_mu_shape(a, slip_peak, locked_ratio) <= \result);
+/* the same for the built-in shape selected through the friction parameters */
+#define PR_01_MU_RATIO_REAL                                                                      \
+    ensures PR_01_ratio_model: f->model != PLANT_MU_TABLE ==>                                    \
+        \result == pr_mu_shape(slip, f->slip_peak, f->locked_ratio);                             \
+    ensures PR_01_ratio_rising: f->model != PLANT_MU_TABLE ==> \forall real a;                  \
+        -f->slip_peak <= a <= slip <= f->slip_peak ==>                                           \
+        pr_mu_shape(a, f->slip_peak, f->locked_ratio) <= \result;                                \
+    ensures PR_01_ratio_falling: f->model != PLANT_MU_TABLE ==> \forall real a;                 \
+        (f->slip_peak <= a <= slip ==> \result <= pr_mu_shape(a, f->slip_peak, f->locked_ratio)) && \
+        (slip <= a <= -f->slip_peak ==> pr_mu_shape(a, f->slip_peak, f->locked_ratio) <= \result);
+#else
+#define PR_01_MU_SHAPE_REAL
+#define PR_01_MU_RATIO_REAL
+#endif
+
 /* Slip (V - vw)/max(V, guard) clamped to [-1, 1]; V ground speed, vw wheel
  * surface speed omega R (m/s), guard > 0 keeps the ratio finite near V = 0.
  * Ensures: -1 <= result <= 1; result == 0 when max(V, guard) <= 0 or vw == V. */
@@ -31,7 +63,8 @@ double slip_of(double ground_speed_mps, double wheel_speed_mps, double guard_mps
  * Requires: 0 < slip_peak < 1, 0 <= locked_ratio <= 1.
  * Ensures: |result| <= 1; result(0) == 0; result(slip_peak) == 1;
  * result(1) == locked_ratio; |result| non-decreasing in |s| on [0, slip_peak]
- * and non-increasing on [slip_peak, 1]; result(-s) == -result(s). */
+ * and non-increasing on [slip_peak, 1] (over the reals: PR_01_rising,
+ * PR_01_falling); result(-s) == -result(s). */
 /*@ requires \is_finite(slip) && -1.0e+6 <= slip <= 1.0e+6;
     requires \is_finite(slip_peak) && 0.01 <= slip_peak <= 0.5;
     requires \is_finite(locked_ratio) && 0.0 <= locked_ratio <= 1.0;
@@ -40,6 +73,7 @@ double slip_of(double ground_speed_mps, double wheel_speed_mps, double guard_mps
     ensures PR_01_mu_shape_zero_at_zero: slip == 0.0 ==> \result == 0.0;
     ensures PR_01_mu_shape_peak: slip == slip_peak ==> \result == 1.0;
     ensures PR_01_mu_shape_sign: (slip >= 0.0 ==> \result >= 0.0) && (slip <= 0.0 ==> \result <= 0.0);
+    PR_01_MU_SHAPE_REAL
 */
 double mu_shape(double slip, double slip_peak, double locked_ratio);
 
@@ -59,6 +93,7 @@ double mu_shape_slope(double slip, double slip_peak, double locked_ratio);
     ensures PR_01_mu_ratio_bounds: \is_finite(\result) && -1.0 <= \result <= 1.0;
     ensures PR_01_mu_ratio_zero_at_zero: slip == 0.0 ==> \result == 0.0;
     ensures PR_01_mu_ratio_sign: (slip >= 0.0 ==> \result >= 0.0) && (slip <= 0.0 ==> \result <= 0.0);
+    PR_01_MU_RATIO_REAL
 */
 double mu_ratio_of_slip(const plant_friction_params_t *f, double slip);
 
