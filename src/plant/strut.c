@@ -20,16 +20,61 @@ strut_geometry_t strut_geometry(const plant_strut_params_t *sp, double z_m, doub
     return g;
 }
 
-/* PR-04: >= 0, 0 when extended. */
+#ifdef PLANT_PROOF_REAL
+/* typed+real only (strut_real.h): the real models and their monotonicity */
+#include "strut_real.h"
+#define STRUT_RATIO_REAL                                                                         \
+    ensures PR_04_ratio_model: \result == pr_gas_ratio(stroke_m, sp->gas_length_m, sp->stroke_max_m); \
+    ensures PR_04_ratio_monotone: \forall real a; a <= stroke_m ==>                             \
+        pr_gas_ratio(a, sp->gas_length_m, sp->stroke_max_m) <= \result;
+#define STRUT_SPRING_POW_REAL                                                                    \
+    ensures PR_04_spring_pow_model:                                                              \
+        \result == pr_spring_of_pow(p, sp->strut_count, sp->spring_force_scale_n);              \
+    ensures PR_04_spring_pow_monotone: \forall real q; q <= p ==>                               \
+        pr_spring_of_pow(q, sp->strut_count, sp->spring_force_scale_n) <= \result;
+#else
+#define STRUT_RATIO_REAL
+#define STRUT_SPRING_POW_REAL
+#endif
+
+/* Gas compression ratio L/(L - min(d, stroke_max)) at a stroke d > 0: >= 1
+ * since stroke_max < L; non-decreasing in d (PR-04, over the reals). */
+/*@ requires strut_params_ok(sp);
+    requires \is_finite(stroke_m) && 0.0 < stroke_m <= 1.0e+4;
+    assigns \nothing;
+    ensures \is_finite(\result);
+    STRUT_RATIO_REAL
+*/
+static double strut_gas_ratio(const plant_strut_params_t *sp, double stroke_m)
+{
+    double d = stroke_m < sp->stroke_max_m ? stroke_m : sp->stroke_max_m;
+    return sp->gas_length_m / (sp->gas_length_m - d); /* >= 1 since stroke_max < L */
+}
+
+/* Spring force of all struts from p = ratio^n: count * max(0, scale (p - 1));
+ * non-decreasing in p (PR-04, over the reals). */
+/*@ requires strut_params_ok(sp);
+    requires \is_finite(p);
+    assigns \nothing;
+    ensures \is_finite(\result) && \result >= 0.0;
+    STRUT_SPRING_POW_REAL
+*/
+static double strut_spring_of_pow(const plant_strut_params_t *sp, double p)
+{
+    double f = sp->spring_force_scale_n * (p - 1.0);
+    return (double)sp->strut_count * (f > 0.0 ? f : 0.0);
+}
+
+/* PR-04: >= 0, 0 when extended; monotone in the stroke as the composition
+ * of strut_gas_ratio, pow(., n) and strut_spring_of_pow (pow: assumption,
+ * strut_real.h). The same operations in the same order as one expression. */
 double strut_spring_force(const plant_strut_params_t *sp, double stroke_m)
 {
     if (!(stroke_m > 0.0)) {
         return 0.0;
     }
-    double d = stroke_m < sp->stroke_max_m ? stroke_m : sp->stroke_max_m;
-    double ratio = sp->gas_length_m / (sp->gas_length_m - d); /* >= 1 since stroke_max < L */
-    double f = sp->spring_force_scale_n * (pow(ratio, sp->polytropic_exponent) - 1.0);
-    return (double)sp->strut_count * (f > 0.0 ? f : 0.0);
+    double ratio = strut_gas_ratio(sp, stroke_m);
+    return strut_spring_of_pow(sp, pow(ratio, sp->polytropic_exponent));
 }
 
 double strut_damping_force(const plant_strut_params_t *sp, double stroke_rate_mps)
