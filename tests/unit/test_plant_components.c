@@ -45,6 +45,62 @@ static void test_strut_force_zero_extended_and_monotone(void **state)
     assert_true(-strut_damping_force(m, -1.0) > strut_damping_force(m, 1.0));
 }
 
+/* PR-04: strut force non-decreasing in the stroke for a fixed stroke rate,
+ * from extended (0) through the clamp at stroke_max, for both struts and
+ * compression, rest and rebound rates. The proof covers the pow-free
+ * stages (strut_real.h); the pow step is the assumption tested below. */
+static void test_PR_04_strut_force_monotone_in_stroke(void **state)
+{
+    (void)state;
+    plant_params_t p;
+    plant_params_default(&p);
+    const plant_strut_params_t *struts[2] = {&p.main_strut, &p.nose_strut};
+    static const double rates[] = {-10.0, -1.0, -0.1, 0.0, 0.1, 1.0, 10.0};
+    for (int k = 0; k < 2; ++k) {
+        const plant_strut_params_t *m = struts[k];
+        for (size_t j = 0; j < sizeof rates / sizeof rates[0]; ++j) {
+            double prev = strut_force(m, -0.1, rates[j]);
+            double prev_spring = strut_spring_force(m, -0.1);
+            for (int i = -99; i <= 12000; ++i) {
+                double d = 1.2 * m->stroke_max_m * (double)i / 10000.0;
+                double f = strut_force(m, d, rates[j]);
+                double fs = strut_spring_force(m, d);
+                assert_true(f >= prev);
+                assert_true(fs >= prev_spring);
+                prev = f;
+                prev_spring = fs;
+            }
+        }
+    }
+}
+
+/* The assumption PR-04's proof rests on (strut_real.h): libm pow(x, n) is
+ * non-decreasing in x >= 1 for the declared exponents n in [1, 1.5]. Checked
+ * on a geometric grid of bases up to 1e3 (the ratio L/(L - stroke_max) of the
+ * default struts is 5 and 4.5), each with its 32 next doubles. */
+static void test_PR_04_pow_monotone_assumption(void **state)
+{
+    (void)state;
+    for (int e = 0; e <= 50; ++e) {
+        double n = 1.0 + 0.01 * (double)e;
+        double prev = pow(1.0, n);
+        for (int i = 1; i <= 20000; ++i) {
+            double x = pow(10.0, 3.0 * (double)i / 20000.0); /* 1 .. 1e3 */
+            double y = pow(x, n);
+            assert_true(y >= prev);
+            double xn = x;
+            double yn = y;
+            for (int k = 0; k < 32; ++k) {
+                xn = nextafter(xn, INFINITY);
+                double y1 = pow(xn, n);
+                assert_true(y1 >= yn);
+                yn = y1;
+            }
+            prev = y;
+        }
+    }
+}
+
 static void test_brake_play_release_branch_above_apply_branch(void **state)
 {
     (void)state;
@@ -174,6 +230,8 @@ int main(void)
         cmocka_unit_test(test_aero_forces_vanish_at_rest_and_spoilers_dump_lift),
         cmocka_unit_test(test_strut_clamps_beyond_stroke),
         cmocka_unit_test(test_piston_stays_within_its_stops),
+        cmocka_unit_test(test_PR_04_strut_force_monotone_in_stroke),
+        cmocka_unit_test(test_PR_04_pow_monotone_assumption),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -186,6 +186,71 @@ static void test_hydroplaning_patch_lowers_mu_on_patch_only(void **state)
     assert_close(mu_max_at(&p.friction, start + len + 1.0, 50.0), 0.8, 0.0);
 }
 
+/* PR-01 shape (proved over the reals: friction.h PR_01_rising / PR_01_falling):
+ * in double arithmetic mu_shape is non-decreasing on [-slip_peak, slip_peak]
+ * and |mu| non-increasing in |slip| beyond the peak, on either side, for
+ * peak slips and locked ratios across plant_params_check's ranges. Adjacent
+ * points of a dense grid (plus the doubles next to the peak), compared
+ * exactly: no rounding tolerance is needed here. */
+static void check_shape_monotone(double sp, double r)
+{
+    const int n = 20000;
+    double prev_s = -1.25;
+    double prev = mu_shape(prev_s, sp, r);
+    for (int i = 1; i <= n; ++i) {
+        double s = -1.25 + 2.5 * (double)i / (double)n;
+        double mu = mu_shape(s, sp, r);
+        if (prev_s >= -sp && s <= sp) {
+            assert_true(prev <= mu); /* rising through zero up to the peak */
+        } else if (prev_s >= sp) {
+            assert_true(mu <= prev); /* falling beyond the positive peak */
+        } else if (s <= -sp) {
+            assert_true(mu <= prev); /* mu from -locked_ratio down to -1: |mu| rising to the peak */
+        }
+        prev_s = s;
+        prev = mu;
+    }
+    /* around the peaks, step by step through neighbouring doubles */
+    for (int side = -1; side <= 1; side += 2) {
+        double pk = (double)side * sp;
+        double a = pk;
+        double b = pk;
+        for (int k = 0; k < 64; ++k) {
+            double a1 = nextafter(a, 0.0);        /* towards zero: rising side */
+            double b1 = nextafter(b, 2.0 * pk);   /* away from zero: falling side */
+            assert_true(fabs(mu_shape(a1, sp, r)) <= fabs(mu_shape(a, sp, r)));
+            assert_true(fabs(mu_shape(b1, sp, r)) <= fabs(mu_shape(b, sp, r)));
+            a = a1;
+            b = b1;
+        }
+        assert_true(mu_shape(pk, sp, r) == (double)side);
+    }
+}
+
+static void test_PR_01_shape_monotone(void **state)
+{
+    (void)state;
+    static const double peaks[] = {0.04, 0.05, 0.08, 0.1, 0.12, 0.15, 0.2, 0.25};
+    static const double locked[] = {0.45, 0.5, 0.6, 0.7, 0.8, 0.85};
+    for (size_t i = 0; i < sizeof peaks / sizeof peaks[0]; ++i) {
+        for (size_t j = 0; j < sizeof locked / sizeof locked[0]; ++j) {
+            check_shape_monotone(peaks[i], locked[j]);
+        }
+    }
+    /* and through the parameter block, for each runway preset */
+    plant_params_t p;
+    plant_params_default(&p);
+    for (int k = 0; k < 4; ++k) {
+        plant_params_set_runway(&p, presets[k]);
+        const plant_friction_params_t *f = &p.friction;
+        check_shape_monotone(f->slip_peak, f->locked_ratio);
+        for (int i = -1000; i <= 1000; ++i) {
+            double s = (double)i * 1e-3;
+            assert_true(mu_ratio_of_slip(f, s) == mu_shape(s, f->slip_peak, f->locked_ratio));
+        }
+    }
+}
+
 /* The pure functions stay bounded even outside plant_params_check's ranges. */
 static void test_pure_functions_clamp_out_of_range_arguments(void **state)
 {
@@ -217,6 +282,7 @@ int main(void)
         cmocka_unit_test(test_wet_runway_mu_falls_with_speed),
         cmocka_unit_test(test_hydroplaning_patch_lowers_mu_on_patch_only),
         cmocka_unit_test(test_pure_functions_clamp_out_of_range_arguments),
+        cmocka_unit_test(test_PR_01_shape_monotone),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
