@@ -424,7 +424,9 @@ static void decide_mode(const abs_state_t *s, const abs_params_t *p, const abs_i
  * recovery; a cleared skid starts the hold (8E) and the re-apply (9E). */
 /*@ requires \valid_read(s) && \valid_read(v) && \valid(d);
     requires \separated(d, s) && \separated(d, v);
-    requires abs_state_ok(s) && abs_mode_ok(d);
+    requires s->cmd_q8 <= ABS_CMD_Q8_MAX && s->onset_dac <= ABS_DAC_MAX && s->recovering <= 1 &&
+             s->hold_left <= s->hold_periods && abs_rates_ok(s);
+    requires abs_mode_ok(d);
     requires v->press_valid <= 1 && (v->press_valid == 1 ==> press_adc < ABS_ADC_MAX);
     assigns d->onset_dac, d->recovering, d->hold_left;
     ensures abs_recovery_ok(d, s->hold_periods);
@@ -456,10 +458,14 @@ static void decide_recovery(const abs_state_t *s, const abs_inputs_t *v, uint16_
 }
 
 /* Situation (1E-10E) and command of the period: the law of the situation,
- * clamped to the pilot demand; 8E counts its hold down, 10E ends a recovery. */
+ * clamped to the pilot demand; 8E counts its hold down, 10E ends a recovery.
+ * Its preconditions name only the state and parameter facts it uses (not the
+ * whole invariant): every goal carries them, and WP's simplification time
+ * grows with them. */
 /*@ requires \valid_read(s) && \valid_read(p) && \valid_read(v) && \valid(d);
     requires \separated(d, s) && \separated(d, p) && \separated(d, v);
-    requires abs_params_ok(p) && abs_state_ok(s);
+    requires s->cmd_q8 <= ABS_CMD_Q8_MAX && abs_rates_ok(s);
+    requires p->drop_ratio_q10 <= 1023 && p->reapply_ratio_q10 <= 1024;
     requires abs_measure_ok(d, s->wheel_max_pulses, s->nose_max_pulses);
     requires abs_mode_ok(d) && abs_recovery_ok(d, s->hold_periods) && d->wow == v->wow;
     requires v->demand_dac <= ABS_DAC_MAX;
