@@ -124,10 +124,8 @@ static void fill_row(const sim_run_ctx_t *c, sim_trace_row_t *r)
     if (c->sc->abs_unit == SIM_ABS_ON) {
         const abs_state_t *u = &c->unit;
         r->unit_decel_mps2 = (double)u->decel_mmps2 * 1e-3;
-        /* abs_slip of the unit's spec: (ref - wheel) / ref, 0 when not slower */
-        r->unit_slip = (u->ref_mmps > u->wheel_mmps)
-                           ? (double)(u->ref_mmps - u->wheel_mmps) / (double)u->ref_mmps
-                           : 0.0;
+        /* the slip the unit's hysteresis saw (Q10), as a fraction */
+        r->unit_slip = (double)abs_slip_q10(u->ref_mmps, u->wheel_mmps) / 1024.0;
         r->decel_flag = u->decel_flag;
         r->slip_flag = u->slip_flag;
         r->modulating = u->modulating;

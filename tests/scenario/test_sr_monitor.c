@@ -138,8 +138,7 @@ static int on_row(const sim_trace_row_t *r, void *ctx)
     }
     /* SR-07: a skid flag is set only at or above its band's entry threshold
      * and cleared only below its exit threshold (or when the skid logic
-     * stops running), on the unit's own measured values; its Q10 slip is the
-     * floor of 1024 x the exact ratio */
+     * stops running), on the unit's own measured values (its Q10 slip) */
     const abs_params_t *ap = &m->sc->abs;
     if (m->has_prev && r->decel_flag != m->prev_decel_flag) {
         m->sr07_changes++;
