@@ -61,8 +61,18 @@ PROOF_plant-real_SRCS  := $(PLANT_PROOF_SRCS)
 # stages); true only when doubles are reals, so read by this module alone.
 PLANT_REAL_CPP   := -cpp-extra-args="-Isrc/plant -DPLANT_PROOF_REAL"
 PROOF_plant-real_FLAGS := $(PLANT_REAL_CPP) $(PLANT_WP_BASE) -wp-rte -wp-smoke-tests \
-                          -wp-model typed+real -wp-prop=-finite_d_exact -wp-prover cvc5,cvc4 -wp-timeout 10 -wp-par 2
+                          -wp-model typed+real -wp-prop=-finite_d_exact -wp-prover cvc5,cvc4 -wp-timeout 10 -wp-par 1
 PROOF_plant-real_MODEL := typed+real (fallback)
+# Three parts, one Frama-C run each, that `make -j2` spreads over both cores
+# (the replay is WP's own goal simplification, single-threaded per run):
+# the two heaviest functions, the next three, and the rest (-wp-skip-fct of
+# both lists: every function in exactly one part, the lemmas in "rest").
+PROOF_plant-real_PARTS  := solve step rest
+PLANT_REAL_SOLVE := linsolve,rpcs_step
+PLANT_REAL_STEP  := rpcs_rhs,wheel_step,plant_state_first_violation
+PROOF_plant-real_solve_FLAGS := -wp-fct $(PLANT_REAL_SOLVE)
+PROOF_plant-real_step_FLAGS  := -wp-fct $(PLANT_REAL_STEP)
+PROOF_plant-real_rest_FLAGS  := -wp-skip-fct $(PLANT_REAL_SOLVE),$(PLANT_REAL_STEP)
 
 # $(1) module, $(2) cache mode (update | offline)
 define plant_proof_run
@@ -76,6 +86,38 @@ define plant_proof_run
 	tools/proof_report_module $(1) $(PROOF_REPORTS) $$((end - start)) $(2) $$rc "$(PROOF_$(1)_MODEL)"
 endef
 
+# $(1) module, $(2) part, $(3) cache mode: one Frama-C run of a module
+# split into parts; tools/wp_merge_parts.py then merges the parts' reports.
+define plant_part_run
+	@mkdir -p $(PROOF_REPORTS) $(PROOF_CACHE)/$(1)
+	@rm -f $(PROOF_REPORTS)/$(1).$(2).json
+	@WHY3CONFIG=$(PLANT_WHY3CONFIG) $(FRAMAC) $(PROOF_$(1)_FLAGS) $(PROOF_$(1)_$(2)_FLAGS) \
+	  $(PROOF_$(1)_SRCS) -wp-cache $(3) -wp-cache-dir $(PROOF_CACHE)/$(1) \
+	  -wp-report-json $(PROOF_REPORTS)/$(1).$(2).json \
+	  > $(PROOF_REPORTS)/$(1).$(2).$(3).log 2>&1; echo $$? > $(PROOF_REPORTS)/$(1).$(2).$(3).rc
+endef
+
+# $(1) module, $(2) cache mode: merge, per-goal tables, summary and gate.
+define plant_merge
+	@tools/wp_merge_parts.py $(1) $(PROOF_REPORTS) $(2) $(PROOF_$(1)_PARTS)
+	@start=$$(cat $(PROOF_REPORTS)/$(1).$(2).start); end=$$(date +%s); \
+	tools/proof_report_module $(1) $(PROOF_REPORTS) $$((end - start)) $(2) \
+	  $$(cat $(PROOF_REPORTS)/$(1).$(2).rc) "$(PROOF_$(1)_MODEL)"
+endef
+
+PLANT_REAL_PART_T := $(addprefix proof-plant-real-,$(PROOF_plant-real_PARTS))
+PLANT_REAL_REPLAY_PART_T := $(addprefix proof-replay-plant-real-,$(PROOF_plant-real_PARTS))
+.PHONY: $(PLANT_REAL_PART_T) $(PLANT_REAL_REPLAY_PART_T) proof-plant-real-start \
+        proof-replay-plant-real-start
+proof-plant-real-start:
+	@mkdir -p $(PROOF_REPORTS) && date +%s > $(PROOF_REPORTS)/plant-real.update.start
+proof-replay-plant-real-start:
+	@mkdir -p $(PROOF_REPORTS) && date +%s > $(PROOF_REPORTS)/plant-real.offline.start
+$(PLANT_REAL_PART_T): proof-plant-real-%: proof-plant-real-start
+	$(call plant_part_run,plant-real,$*,update)
+$(PLANT_REAL_REPLAY_PART_T): proof-replay-plant-real-%: proof-replay-plant-real-start
+	$(call plant_part_run,plant-real,$*,offline)
+
 .PHONY: proof-plant proof-replay-plant proof-plant-ieee proof-plant-real proof-replay-plant-ieee \
         proof-replay-plant-real proof-eva proof-replay-eva proof-report proof-versions
 
@@ -86,10 +128,10 @@ proof-plant-ieee:
 	$(call plant_proof_run,plant-ieee,update)
 proof-replay-plant-ieee:
 	$(call plant_proof_run,plant-ieee,offline)
-proof-plant-real:
-	$(call plant_proof_run,plant-real,update)
-proof-replay-plant-real:
-	$(call plant_proof_run,plant-real,offline)
+proof-plant-real: $(PLANT_REAL_PART_T)
+	$(call plant_merge,plant-real,update)
+proof-replay-plant-real: $(PLANT_REAL_REPLAY_PART_T)
+	$(call plant_merge,plant-real,offline)
 
 # Eva's result is cached by the hash of its inputs (proofs/eva/eva-run).
 proof-eva:

@@ -20,43 +20,80 @@ export WHY3CONFIG := $(CURDIR)/$(PROOF_DIR)/why3.conf
 # Fixed settings: the same for update and replay so cache keys match.
 WP_PROVERS    ?= z3,cvc4,cvc5
 WP_TIMEOUT    ?= 10
-WP_PAR        ?= 2
+# one prover at a time per Frama-C run: a module's parts run side by side
+# (make -j2), so two provers share the two cores; more would make the
+# provers' time limits depend on the load
+WP_PAR        ?= 1
 WP_COMMON     := -wp -wp-rte -warn-signed-overflow -warn-signed-downcast \
                  -warn-unsigned-overflow -warn-unsigned-downcast \
                  -wp-smoke-tests -wp-prover $(WP_PROVERS) -wp-timeout $(WP_TIMEOUT) \
                  -wp-par $(WP_PAR) -wp-no-dynamic
 
 PROOF_MODULES += controller
-# Every function of the unit is in the gate (no -wp-fct): the laws
-# (abs_law.c), init (abs_init.c) and the step with all its stages
-# (abs_step.c).
+# Every function of the unit is in the gate: the laws (abs_law.c), init
+# (abs_init.c) and the step with all its stages (abs_step.c).
 PROOF_controller_SRCS  := src/controller/abs_law.c src/controller/abs_init.c src/controller/abs_step.c
 PROOF_controller_FLAGS := -cpp-extra-args="-Isrc/controller -Ispec"
+# Two parts, two Frama-C runs that `make -j2` puts on both cores. WP's
+# simplifier (Qed) is the replay's cost: per function, measured with
+# -wp-prover qed (docs/controller.md "Proofs"), variable elimination
+# (-wp-let, the default) costs 3-7x more than it saves on the big stages
+# below, whose goals the provers then discharge without it; abs_step's
+# composition and measure_speeds' loops need it, and without it
+# check_thresholds' goals cost z3 6 s each instead of Qed milliseconds. "stages" names the
+# functions, "rest" is its complement (-wp-skip-fct), so every function is in
+# exactly one part and the lemmas are in "rest".
+PROOF_controller_PARTS := stages rest
+PROOF_controller_NOLET := decide_command decide_mode validate_inputs store_state decide_recovery
+PROOF_COMMA := ,
+PROOF_EMPTY :=
+PROOF_SPACE := $(PROOF_EMPTY) $(PROOF_EMPTY)
+PROOF_controller_NOLET_LIST := $(subst $(PROOF_SPACE),$(PROOF_COMMA),$(strip $(PROOF_controller_NOLET)))
+PROOF_controller_stages_FLAGS := -wp-fct $(PROOF_controller_NOLET_LIST) -wp-no-let
+PROOF_controller_rest_FLAGS   := -wp-skip-fct $(PROOF_controller_NOLET_LIST)
 
-# $(1) module, $(2) cache mode (update | offline)
-define proof_run
+# $(1) module, $(2) part, $(3) cache mode (update | offline): one Frama-C
+# run; its exit code is kept for the merge (proof_merge), which gates.
+define proof_part_run
 	@mkdir -p $(PROOF_REPORTS) $(PROOF_CACHE)/$(1)
-	@start=$$(date +%s); \
-	$(FRAMAC) $(PROOF_$(1)_FLAGS) $(PROOF_$(1)_SRCS) $(WP_COMMON) \
-	  -wp-cache $(2) -wp-cache-dir $(PROOF_CACHE)/$(1) \
-	  -wp-report-json $(PROOF_REPORTS)/$(1).json \
-	  -then -report-csv $(PROOF_REPORTS)/$(1).tsv -report-proven \
-	  -then -report-classify -report-unclassified-unknown ERROR \
-	        -report-output $(PROOF_REPORTS)/$(1).classify.json \
-	  > $(PROOF_REPORTS)/$(1).$(2).log 2>&1; rc=$$?; \
-	end=$$(date +%s); \
-	$(PROOF_DIR)/wp-summary $(1) $(PROOF_REPORTS) $$((end - start)) $(2) $$rc
+	@rm -f $(PROOF_REPORTS)/$(1).$(2).json
+	@$(FRAMAC) $(PROOF_$(1)_FLAGS) $(PROOF_$(1)_$(2)_FLAGS) $(PROOF_$(1)_SRCS) $(WP_COMMON) \
+	  -wp-cache $(3) -wp-cache-dir $(PROOF_CACHE)/$(1) \
+	  -wp-report-json $(PROOF_REPORTS)/$(1).$(2).json \
+	  > $(PROOF_REPORTS)/$(1).$(2).$(3).log 2>&1; echo $$? > $(PROOF_REPORTS)/$(1).$(2).$(3).rc
+endef
+
+# $(1) module, $(2) cache mode: the parts' reports merged into the module's
+# (tools/wp_merge_parts.py), then its CSV, summary line and gate. The time
+# is the module's wall time: from the first part's start (stamp file).
+define proof_merge
+	@tools/wp_merge_parts.py $(1) $(PROOF_REPORTS) $(2) $(PROOF_$(1)_PARTS)
+	@start=$$(cat $(PROOF_REPORTS)/$(1).$(2).start); end=$$(date +%s); \
+	$(PROOF_DIR)/wp-summary $(1) $(PROOF_REPORTS) $$((end - start)) $(2) \
+	  $$(cat $(PROOF_REPORTS)/$(1).$(2).rc)
 endef
 
 .PHONY: proof proof-replay $(addprefix proof-,$(PROOF_MODULES)) $(addprefix proof-replay-,$(PROOF_MODULES))
 proof: $(addprefix proof-,$(PROOF_MODULES))
 proof-replay: $(addprefix proof-replay-,$(PROOF_MODULES))
 
-proof-controller:
-	$(call proof_run,controller,update)
+CONTROLLER_PART_T := $(addprefix proof-controller-,$(PROOF_controller_PARTS))
+CONTROLLER_REPLAY_PART_T := $(addprefix proof-replay-controller-,$(PROOF_controller_PARTS))
+.PHONY: $(CONTROLLER_PART_T) $(CONTROLLER_REPLAY_PART_T) proof-controller-start proof-replay-controller-start
+proof-controller-start:
+	@mkdir -p $(PROOF_REPORTS) && date +%s > $(PROOF_REPORTS)/controller.update.start
+proof-replay-controller-start:
+	@mkdir -p $(PROOF_REPORTS) && date +%s > $(PROOF_REPORTS)/controller.offline.start
+$(CONTROLLER_PART_T): proof-controller-%: proof-controller-start
+	$(call proof_part_run,controller,$*,update)
+$(CONTROLLER_REPLAY_PART_T): proof-replay-controller-%: proof-replay-controller-start
+	$(call proof_part_run,controller,$*,offline)
 
-proof-replay-controller:
-	$(call proof_run,controller,offline)
+proof-controller: $(CONTROLLER_PART_T)
+	$(call proof_merge,controller,update)
+
+proof-replay-controller: $(CONTROLLER_REPLAY_PART_T)
+	$(call proof_merge,controller,offline)
 
 # make check replays the modules two at a time (2 cores): its wall time is
 # then about the slowest module's (plant-real), not the sum of all four.

@@ -18,6 +18,8 @@
       4 <= p->window_periods <= ABS_WINDOW_MAX &&
       50000 <= p->sensor_max_mmps <= 250000 &&
       1000 <= p->ref_decel_limit_mmps2 <= 30000 &&
+      1000 <= p->nose_dead_ms <= 10000 &&
+      1000 <= p->ref_fault_decel_mmps2 <= p->ref_decel_limit_mmps2 &&
       p->low_speed_mmps <= 30000 &&
       1000 <= p->spinup_speed_mmps <= 60000 &&
       1000 <= p->lock_min_speed_mmps <= 60000 &&
@@ -103,6 +105,12 @@
     (0 <= (s)->wheel_mmps <= ABS_SPEED_MAX && 0 <= (s)->nose_mmps <= ABS_SPEED_MAX &&     \
      0 <= (s)->ref_mmps <= ABS_SPEED_MAX)
 
+/* SR-14: the nose-sensor monitor's constants and counters */
+#define abs_nose_ok(s)                                                                    \
+    (1 <= (s)->ref_fault_ramp_mmps <= (s)->ref_ramp_mmps &&                               \
+     1 <= (s)->nose_dead_periods <= 20000 && (s)->nose_quiet <= (s)->nose_dead_periods && \
+     (s)->nose_dead <= 1)
+
 #define abs_state_ok(s)                                                                   \
     ((s)->initialized == 1 && abs_scaling_ok(s) && abs_rates_ok(s) &&                     \
      (s)->head < ABS_RING_SIZE && (s)->last_wheel_pulses <= (s)->wheel_max_pulses &&      \
@@ -111,6 +119,6 @@
      (s)->reapply_target_dac <= ABS_DAC_MAX && (s)->hold_left <= (s)->hold_periods &&     \
      (s)->wow <= 1 && (s)->spun_up <= 1 && (s)->decel_flag <= 1 && (s)->slip_flag <= 1 && \
      (s)->lock_flag <= 1 && (s)->recovering <= 1 && (s)->modulating <= 1 &&               \
-     1 <= (s)->situation <= 10)
+     1 <= (s)->situation <= 10 && abs_nose_ok(s))
 
 #endif /* SKIDPROOF_ABS_STATE_LOGIC_H */

@@ -128,6 +128,8 @@ static const param_field_t param_fields[] = {
     FIXED(reapply_ratio_q10, 0u, 1024u),
     FIXED(reapply_rate_kpa_per_s, 100u, 1000000u),                    /* 26 */
     FIELD(apply_rate_kpa_per_s, 0u, 10000000u, BOUND_LO_REF, 26u),
+    FIXED(nose_dead_ms, 1000u, 10000u),
+    FIXED(ref_fault_decel_mmps2, 1000u, 30000u), /* valid only up to ref_decel_limit */
 };
 #undef FIXED
 #undef FIELD
@@ -211,7 +213,9 @@ FUZZ_ORACLE static int documented_ranges_hold(const abs_params_t *p)
            in(p->drop_rate_kpa_per_s, 1000u, 10000000u) &&
            in(p->release_rate_kpa_per_s, 100u, 1000000u) && p->hold_ms <= 1000u &&
            p->reapply_ratio_q10 <= 1024u && in(p->reapply_rate_kpa_per_s, 100u, 1000000u) &&
-           in(p->apply_rate_kpa_per_s, p->reapply_rate_kpa_per_s, 10000000u);
+           in(p->apply_rate_kpa_per_s, p->reapply_rate_kpa_per_s, 10000000u) &&
+           in(p->nose_dead_ms, 1000u, 10000u) &&
+           in(p->ref_fault_decel_mmps2, 1000u, p->ref_decel_limit_mmps2);
 }
 
 FUZZ_ORACLE static void check_state(const abs_state_t *s, unsigned step)
@@ -255,6 +259,7 @@ FUZZ_ORACLE static void check_init(int rc, const abs_params_t *p, const abs_stat
 typedef struct oracle_ctx {
     uint8_t last_wow;   /* last valid weight-on-wheels discrete */
     uint16_t prev_dac;  /* valve command of the previous period */
+    uint8_t nose_dead;  /* the unit had declared the nose sensor failed (SR-14) */
 } oracle_ctx_t;
 
 FUZZ_ORACLE static void check_step(oracle_ctx_t *o, const abs_state_t *s, const abs_frame_t *f,
@@ -309,7 +314,7 @@ FUZZ_ORACLE static void check_step(oracle_ctx_t *o, const abs_state_t *s, const 
     }
     const uint8_t want = (uint8_t)(((pedal_ok && wow_ok && sw_ok) ? 0u : ABS_FAULT_INPUT_RANGE) |
                                    (wheel_ok ? 0u : ABS_FAULT_WHEEL_SENSOR) |
-                                   (nose_ok ? 0u : ABS_FAULT_NOSE_SENSOR) |
+                                   ((nose_ok && s->nose_dead == 0u) ? 0u : ABS_FAULT_NOSE_SENSOR) |
                                    (press_ok ? 0u : ABS_FAULT_PRESSURE_SENSOR));
     if (out->faults != want) {
         fail("SR-10 fault bits differ from the out-of-range inputs", step);
@@ -317,7 +322,18 @@ FUZZ_ORACLE static void check_step(oracle_ctx_t *o, const abs_state_t *s, const 
     if (out->antiskid_inop != ((!armed || !wheel_ok) ? 1u : 0u)) {
         fail("SR-10 antiskid_inop differs from disarmed/wheel fault", step);
     }
+    if (o->nose_dead == 1u && s->nose_dead != 1u) {
+        fail("SR-14 nose-sensor failure not latched", step);
+    }
+    if (o->nose_dead == 0u && s->nose_dead == 1u &&
+        (f->nose_pulses != 0u || s->nose_quiet != s->nose_dead_periods)) {
+        fail("SR-14 nose sensor declared failed without nose_dead of silence", step);
+    }
+    if (f->nose_pulses != 0u && s->nose_quiet != 0u) {
+        fail("SR-14 a nose pulse did not restart the silence count", step);
+    }
     check_state(s, step);
+    o->nose_dead = s->nose_dead;
     o->last_wow = wow;
     o->prev_dac = v;
 }
@@ -384,7 +400,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (rc != ABS_PARAM_OK) {
         return 0;
     }
-    oracle_ctx_t o = {0u, 0u};
+    oracle_ctx_t o = {0u, 0u, 0u};
     unsigned step = 0u;
     while (fb_left(&b) > 0u && step < MAX_STEPS) {
         abs_frame_t f;

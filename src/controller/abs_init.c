@@ -11,8 +11,8 @@ static const char *const abs_param_texts[ABS_PARAM_COUNT] = {
     "io: period_us 500..10000, pulses_per_rev 1..4096, radius_mm 100..2000, "
     "pressure_full_scale_kpa and supply_kpa 1000..65535 with full scale <= 4 x supply",
     "window_periods must be 4..32",
-    "sensor_max 50..250 m/s, ref_decel_limit 1..30 m/s2, low_speed 0..30 m/s, "
-    "spinup_speed and lock_min_speed 1..60 m/s",
+    "sensor_max 50..250 m/s, ref_decel_limit 1..30 m/s2, ref_fault_decel 1 m/s2..ref_decel_limit, "
+    "nose_dead 1..10 s, low_speed 0..30 m/s, spinup_speed and lock_min_speed 1..60 m/s",
     "derived speed scale out of 32-bit range (teeth, radius or period too extreme)",
     "spinup_ratio 0.5..1.0, spinup_timeout 0..10 s",
     "lock_enter_ratio 0.1..0.9 and lock_exit_ratio between it and 1.0",
@@ -70,6 +70,8 @@ static int check_thresholds(const abs_params_t *p)
     }
     if (!in_range_u32(p->sensor_max_mmps, 50000u, 250000u) ||
         !in_range_u32(p->ref_decel_limit_mmps2, 1000u, 30000u) ||
+        !in_range_u32(p->ref_fault_decel_mmps2, 1000u, p->ref_decel_limit_mmps2) ||
+        !in_range_u32(p->nose_dead_ms, 1000u, 10000u) ||
         p->low_speed_mmps > 30000u ||
         !in_range_u32(p->spinup_speed_mmps, 1000u, 60000u) ||
         !in_range_u32(p->lock_min_speed_mmps, 1000u, 60000u)) {
@@ -231,6 +233,7 @@ static uint32_t periods_of_ms(uint32_t ms, uint32_t t_us)
 /* Reference fall per period, mm/s: decel * period, rounded. */
 /*@ requires 1000 <= decel_mmps2 <= 30000 && 500 <= t_us <= 10000;
     assigns \nothing;
+    ensures \result == (decel_mmps2 * t_us + 500000) / 1000000;
     ensures 1 <= \result <= 300;
 */
 static uint32_t ramp_per_period(uint32_t decel_mmps2, uint32_t t_us)
@@ -251,9 +254,12 @@ static uint32_t ramp_per_period(uint32_t decel_mmps2, uint32_t t_us)
     assigns s->window, s->wheel_max_pulses, s->nose_max_pulses, s->wheel_sum_max,
             s->nose_sum_max, s->wheel_scale_q8, s->nose_scale_q8, s->wheel_decel_k,
             s->ref_ramp_mmps, s->press_scale_q12, s->drop_q8, s->release_q8, s->reapply_q8,
-            s->apply_q8, s->spinup_periods, s->hold_periods;
+            s->apply_q8, s->spinup_periods, s->hold_periods, s->ref_fault_ramp_mmps,
+            s->nose_dead_periods;
     ensures \result == ABS_PARAM_OK || \result == ABS_PARAM_SCALING;
     ensures \result == ABS_PARAM_OK ==> abs_scaling_ok(s) && abs_rates_ok(s);
+    ensures \result == ABS_PARAM_OK ==> 1 <= s->ref_fault_ramp_mmps <= s->ref_ramp_mmps &&
+              1 <= s->nose_dead_periods <= 20000;
 */
 static int derive_constants(abs_state_t *s, const abs_params_t *p)
 {
@@ -285,6 +291,11 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
     const uint64_t apply = rate_q8(p->apply_rate_kpa_per_s, t, p->io.supply_kpa);
     const uint32_t spinup = periods_of_ms(p->spinup_timeout_ms, p->io.period_us);
     const uint32_t hold = periods_of_ms(p->hold_ms, p->io.period_us);
+    /* SR-14: the slower ramp rounds to at most the normal one (same period) */
+    const uint32_t fault_ramp = ramp_per_period(p->ref_fault_decel_mmps2, p->io.period_us);
+    const uint32_t nose_dead = periods_of_ms(p->nose_dead_ms, p->io.period_us);
+    //@ assert fault_ramp <= ramp;
+    //@ assert nose_dead >= 100;
     //@ assert abs_rates_vals(ramp, press, drop, release, reapply, apply);
     s->window = (uint16_t)n;
     s->wheel_max_pulses = (uint16_t)wmax;
@@ -302,6 +313,8 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
     s->apply_q8 = (uint32_t)apply;
     s->spinup_periods = (uint16_t)spinup;
     s->hold_periods = (uint16_t)hold;
+    s->ref_fault_ramp_mmps = fault_ramp;
+    s->nose_dead_periods = (uint16_t)nose_dead;
     /*@ assert stored_scaling: s->window == n && s->wheel_max_pulses == wmax &&
                s->nose_max_pulses == nmax && s->wheel_sum_max == wsum &&
                s->nose_sum_max == nsum && s->wheel_scale_q8 == wscale &&
@@ -309,6 +322,7 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
     /*@ assert stored_rates: s->ref_ramp_mmps == ramp && s->press_scale_q12 == press &&
                s->drop_q8 == drop && s->release_q8 == release && s->reapply_q8 == reapply &&
                s->apply_q8 == apply; */
+    //@ assert stored_nose: s->ref_fault_ramp_mmps == fault_ramp && s->nose_dead_periods == nose_dead;
     return ABS_PARAM_OK;
 }
 
@@ -318,7 +332,7 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
             s->head, s->last_wheel_pulses, s->wheel_mmps, s->nose_mmps, s->ref_mmps,
             s->decel_mmps2, s->cmd_q8, s->onset_dac, s->reapply_target_dac, s->hold_left,
             s->since_wow, s->wow, s->spun_up, s->decel_flag, s->slip_flag, s->lock_flag,
-            s->recovering, s->modulating, s->situation;
+            s->recovering, s->modulating, s->situation, s->nose_quiet, s->nose_dead;
     ensures \forall integer j; 0 <= j < ABS_RING_SIZE ==> s->wheel_ring[j] == 0 && s->nose_ring[j] == 0;
     ensures s->head == 0 && s->last_wheel_pulses == 0;
     ensures s->wheel_mmps == 0 && s->nose_mmps == 0 && s->ref_mmps == 0 && s->decel_mmps2 == 0;
@@ -326,6 +340,7 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
     ensures s->hold_left == 0 && s->since_wow == 0 && s->wow == 0 && s->spun_up == 0;
     ensures s->decel_flag == 0 && s->slip_flag == 0 && s->lock_flag == 0;
     ensures s->recovering == 0 && s->modulating == 0 && s->situation == ABS_SIT_AIRBORNE;
+    ensures s->nose_quiet == 0 && s->nose_dead == 0;
 */
 static void reset_dynamic(abs_state_t *s)
 {
@@ -357,6 +372,8 @@ static void reset_dynamic(abs_state_t *s)
     s->recovering = 0u;
     s->modulating = 0u;
     s->situation = ABS_SIT_AIRBORNE;
+    s->nose_quiet = 0u;
+    s->nose_dead = 0u;
 }
 
 /* SR-11: "invalid parameters are refused at init". */

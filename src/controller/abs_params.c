@@ -12,6 +12,8 @@ void abs_params_default(abs_params_t *p, const abs_io_config_t *io)
     p->window_periods = 8u;
     p->sensor_max_mmps = 150000u;
     p->ref_decel_limit_mmps2 = 8000u;
+    p->nose_dead_ms = 5000u;
+    p->ref_fault_decel_mmps2 = 4000u;
     p->low_speed_mmps = 5000u;
     p->spinup_speed_mmps = 15000u;
     p->spinup_ratio_q10 = 819u;

@@ -33,6 +33,15 @@ typedef struct abs_params {
     uint32_t ref_decel_limit_mmps2; /* the reference may fall at most this fast when the nose
                                        wheel is slower than the ramp (de-rotation, sensor fault);
                                        1000..30000, default 8000 */
+    uint16_t nose_dead_ms;          /* SR-14: the nose sensor is declared failed (latched NOSE fault)
+                                       after counting no pulse for this long on the ground while the
+                                       wheel turns at spinup_speed or faster (longer than the
+                                       de-rotation, about 1.4 s for the reference aircraft);
+                                       1000..10000, default 5000 */
+    uint32_t ref_fault_decel_mmps2; /* reference fall limit while the nose sensor is failed (no
+                                       nose speed to follow: closer to the real deceleration than
+                                       ref_decel_limit, so that a slowly deepening skid still
+                                       shows as slip); 1000..ref_decel_limit, default 4000 */
 
     /* --- prohibition situations 1E-3E and low speed --- */
     uint32_t low_speed_mmps;       /* below: pedal passes through unmodulated; 0..30000, default 5000 */

@@ -31,7 +31,7 @@ typedef struct abs_inputs {
     ensures v->nose_valid == (in->nose_pulses <= nose_max ? 1 : 0);
     ensures v->nose_pulses == (in->nose_pulses <= nose_max ? in->nose_pulses : 0);
     ensures v->press_valid == (in->brake_pressure_adc < ABS_ADC_MAX ? 1 : 0);
-    ensures SR_10_fault_bits: v->faults == abs_fault_bits(in, wheel_max, nose_max);
+    ensures SR_10_fault_bits: v->faults == abs_fault_bits(in, wheel_max, nose_max) && v->faults <= 15;
     ensures SR_10_wheel_bit: abs_fault_set(v->faults, ABS_FAULT_WHEEL_SENSOR) <==> in->wheel_pulses > wheel_max;
     ensures SR_10_nose_bit: abs_fault_set(v->faults, ABS_FAULT_NOSE_SENSOR) <==> in->nose_pulses > nose_max;
     ensures SR_10_pressure_bit: abs_fault_set(v->faults, ABS_FAULT_PRESSURE_SENSOR) <==>
@@ -130,6 +130,9 @@ typedef struct abs_decision {
     uint8_t slip_flag;
     uint8_t recovering;
     uint8_t situation;
+    uint16_t nose_quiet;   /* SR-14 monitor: silent nose-sensor periods, saturating */
+    uint8_t nose_dead;     /* nose sensor declared failed (latched) */
+    uint8_t faults;        /* the frame's fault bits plus the latched nose failure */
 } abs_decision_t;
 
 /* Ranges of the decision record after each stage (macros, not predicates,
@@ -138,6 +141,9 @@ typedef struct abs_decision {
     ((d)->head < ABS_RING_SIZE && (d)->wheel_pulses <= (wheel_max) &&                     \
      (d)->nose_pulses <= (nose_max) && 0 <= (d)->wheel_mmps <= ABS_SPEED_MAX &&           \
      0 <= (d)->nose_mmps <= ABS_SPEED_MAX)
+
+#define abs_nose_mon_ok(d, dead_periods)                                                  \
+    ((d)->nose_quiet <= (dead_periods) && (d)->nose_dead <= 1)
 
 #define abs_mode_ok(d)                                                                    \
     (0 <= (d)->ref_mmps <= ABS_SPEED_MAX && (d)->wow <= 1 && (d)->spun_up <= 1 &&         \
@@ -151,8 +157,9 @@ typedef struct abs_decision {
 #define abs_recovery_ok(d, hold_periods)                                                  \
     ((d)->onset_dac <= ABS_DAC_MAX && (d)->recovering <= 1 && (d)->hold_left <= (hold_periods))
 
-#define abs_decision_ok(d, wheel_max, nose_max, hold_periods)                             \
-    (abs_measure_ok(d, wheel_max, nose_max) && abs_mode_ok(d) &&                          \
+#define abs_decision_ok(d, wheel_max, nose_max, hold_periods, dead_periods)               \
+    (abs_measure_ok(d, wheel_max, nose_max) && abs_nose_mon_ok(d, dead_periods) &&        \
+     abs_mode_ok(d) &&                                                                    \
      abs_recovery_ok(d, hold_periods) && (d)->cmd_q8 <= ABS_CMD_Q8_MAX &&                 \
      (d)->reapply_target_dac <= ABS_DAC_MAX && 1 <= (d)->situation <= 10)
 
@@ -208,6 +215,50 @@ static void measure_speeds(const abs_state_t *s, uint16_t wheel_pulses, uint16_t
     d->nose_mmps = windowed_speed(nose_new, s->nose_sum_max, s->nose_scale_q8);
     d->decel_mmps2 = window_decel((int32_t)wheel_old - (int32_t)wheel_new, s->wheel_sum_max,
                                   s->wheel_decel_k);
+}
+
+/* SR-14: "a nose sensor that stays silent while the aircraft rolls is
+ * declared failed". An in-range count of 0 is also what a good sensor reads
+ * before de-rotation, so only silence for nose_dead_periods on the ground,
+ * with a valid wheel at spin-up speed or faster, declares it; the failure
+ * then stays latched (a sensor that comes back is not trusted again in the
+ * same landing) and shows as the NOSE fault discrete. */
+/*@ requires \valid_read(s) && \valid_read(v) && \valid(d);
+    requires \separated(d, s) && \separated(d, v);
+    requires abs_nose_ok(s);
+    requires abs_measure_ok(d, s->wheel_max_pulses, s->nose_max_pulses);
+    requires v->wow <= 1 && v->wheel_valid <= 1 && v->nose_valid <= 1 && v->faults <= 15;
+    requires spinup_mmps <= 60000;
+    assigns d->nose_quiet, d->nose_dead, d->faults;
+    ensures abs_nose_mon_ok(d, s->nose_dead_periods);
+    ensures SR_14_quiet_count: (v->wow == 1 && v->wheel_valid == 1 && v->nose_valid == 1 &&
+              d->nose_pulses == 0 && d->wheel_mmps >= spinup_mmps) ?
+              d->nose_quiet == (s->nose_quiet < s->nose_dead_periods ? s->nose_quiet + 1 : s->nose_quiet) :
+              d->nose_quiet == 0;
+    ensures SR_14_latched: s->nose_dead == 1 ==> d->nose_dead == 1;
+    ensures SR_14_declared: d->nose_dead == 1 <==>
+              (s->nose_dead == 1 || d->nose_quiet == s->nose_dead_periods);
+    ensures SR_14_fault_bit: d->faults ==
+              v->faults + (d->nose_dead == 1 && v->nose_valid == 1 ? ABS_FAULT_NOSE_SENSOR : 0);
+*/
+static void nose_monitor(const abs_state_t *s, const abs_inputs_t *v, uint32_t spinup_mmps,
+                         abs_decision_t *d)
+{
+    uint16_t quiet = 0u;
+    if (v->wow == 1u && v->wheel_valid == 1u && v->nose_valid == 1u && d->nose_pulses == 0u &&
+        d->wheel_mmps >= (int32_t)spinup_mmps) {
+        quiet = (s->nose_quiet < s->nose_dead_periods) ? (uint16_t)(s->nose_quiet + 1u)
+                                                       : s->nose_quiet;
+    }
+    const uint8_t dead = (s->nose_dead == 1u || quiet == s->nose_dead_periods) ? 1u : 0u;
+    /* an out-of-range count has set the bit already (validate_inputs) */
+    uint8_t faults = v->faults;
+    if (dead == 1u && v->nose_valid == 1u) {
+        faults = (uint8_t)(faults + ABS_FAULT_NOSE_SENSOR);
+    }
+    d->nose_quiet = quiet;
+    d->nose_dead = dead;
+    d->faults = faults;
 }
 
 /* Reference speed: the nose-wheel speed when valid, never below the
@@ -371,11 +422,13 @@ static uint32_t clamp_to_demand(uint32_t cmd_q8, uint16_t demand)
     requires \separated(d, s) && \separated(d, p) && \separated(d, v);
     requires abs_params_ok(p) && abs_state_ok(s);
     requires abs_measure_ok(d, s->wheel_max_pulses, s->nose_max_pulses);
+    requires abs_nose_mon_ok(d, s->nose_dead_periods);
     requires v->wow <= 1 && v->armed <= 1 && v->wheel_valid <= 1 && v->nose_valid <= 1;
     assigns d->ref_mmps, d->since_wow, d->wow, d->spun_up, d->passthrough, d->modulating,
             d->lock_flag, d->decel_flag, d->slip_flag;
     ensures abs_mode_ok(d) && d->wow == v->wow;
     ensures v->armed == 0 || v->wheel_valid == 0 ==> d->passthrough == 1;
+    ensures SR_14_fault_ramp: d->nose_dead == 1 ==> d->ref_mmps >= s->ref_mmps - s->ref_fault_ramp_mmps;
     ensures SR_07_decel_set: s->decel_flag == 0 && d->decel_flag == 1 ==>
               d->decel_mmps2 >= p->decel_enter_mmps2;
     ensures SR_07_decel_clear: s->decel_flag == 1 && d->decel_flag == 0 ==>
@@ -389,8 +442,10 @@ static void decide_mode(const abs_state_t *s, const abs_params_t *p, const abs_i
                         abs_decision_t *d)
 {
     const int32_t wheel = d->wheel_mmps;
-    const int32_t ref = reference_speed(s->ref_mmps, s->ref_ramp_mmps, wheel, d->nose_mmps,
-                                        v->nose_valid);
+    /* SR-10, SR-14: without a usable nose speed, the slower fault ramp */
+    const uint8_t nose_ok = (v->nose_valid != 0u && d->nose_dead == 0u) ? 1u : 0u;
+    const uint32_t ramp = (nose_ok != 0u) ? s->ref_ramp_mmps : s->ref_fault_ramp_mmps;
+    const int32_t ref = reference_speed(s->ref_mmps, ramp, wheel, d->nose_mmps, nose_ok);
     const uint16_t since_wow = next_since_wow(v->wow, s->since_wow);
     const uint8_t spun_up = spinup_latch(v->wow, s->spun_up, since_wow, s->spinup_periods, wheel,
                                          ref, p->spinup_speed_mmps, p->spinup_ratio_q10);
@@ -468,9 +523,11 @@ static void decide_recovery(const abs_state_t *s, const abs_inputs_t *v, uint16_
     requires p->drop_ratio_q10 <= 1023 && p->reapply_ratio_q10 <= 1024;
     requires abs_measure_ok(d, s->wheel_max_pulses, s->nose_max_pulses);
     requires abs_mode_ok(d) && abs_recovery_ok(d, s->hold_periods) && d->wow == v->wow;
+    requires abs_nose_mon_ok(d, s->nose_dead_periods);
     requires v->demand_dac <= ABS_DAC_MAX;
     assigns d->reapply_target_dac, d->situation, d->cmd_q8, d->hold_left, d->recovering;
-    ensures abs_decision_ok(d, s->wheel_max_pulses, s->nose_max_pulses, s->hold_periods);
+    ensures abs_decision_ok(d, s->wheel_max_pulses, s->nose_max_pulses, s->hold_periods,
+                            s->nose_dead_periods);
     ensures SR_02_not_above_demand: d->cmd_q8 <= v->demand_dac * 256;
     ensures SR_03_airborne_release: v->wow == 0 ==> d->situation == ABS_SIT_AIRBORNE && d->cmd_q8 == 0;
     ensures SR_04_no_spinup_release: d->situation == ABS_SIT_NO_SPINUP ==> d->cmd_q8 == 0;
@@ -526,17 +583,21 @@ static void decide_command(const abs_state_t *s, const abs_params_t *p, const ab
 /*@ requires \valid(s) && \valid(out) && \valid_read(d) && \valid_read(v);
     requires \separated(s, out, d, v);
     requires abs_state_ok(s);
-    requires abs_decision_ok(d, s->wheel_max_pulses, s->nose_max_pulses, s->hold_periods);
+    requires abs_decision_ok(d, s->wheel_max_pulses, s->nose_max_pulses, s->hold_periods,
+                             s->nose_dead_periods);
     assigns s->wheel_ring[d->head], s->nose_ring[d->head], s->head, s->last_wheel_pulses,
             s->wheel_mmps, s->nose_mmps, s->decel_mmps2,
             s->ref_mmps, s->since_wow, s->wow, s->spun_up, s->modulating, s->lock_flag,
             s->decel_flag, s->slip_flag, s->onset_dac, s->recovering, s->hold_left,
-            s->reapply_target_dac, s->cmd_q8, s->situation, *out;
+            s->reapply_target_dac, s->cmd_q8, s->situation, s->nose_quiet, s->nose_dead, *out;
     ensures abs_state_ok(s);
     ensures s->wheel_max_pulses == \old(s->wheel_max_pulses) &&
             s->nose_max_pulses == \old(s->nose_max_pulses) &&
             s->hold_periods == \old(s->hold_periods) &&
-            s->reapply_q8 == \old(s->reapply_q8) && s->apply_q8 == \old(s->apply_q8);
+            s->reapply_q8 == \old(s->reapply_q8) && s->apply_q8 == \old(s->apply_q8) &&
+            s->nose_dead_periods == \old(s->nose_dead_periods) &&
+            s->ref_fault_ramp_mmps == \old(s->ref_fault_ramp_mmps);
+    ensures s->nose_quiet == \old(d->nose_quiet) && s->nose_dead == \old(d->nose_dead);
     ensures s->wheel_mmps == \old(d->wheel_mmps) && s->decel_mmps2 == \old(d->decel_mmps2) &&
             s->ref_mmps == \old(d->ref_mmps) && s->modulating == \old(d->modulating) &&
             s->lock_flag == \old(d->lock_flag) && s->decel_flag == \old(d->decel_flag) &&
@@ -544,7 +605,7 @@ static void decide_command(const abs_state_t *s, const abs_params_t *p, const ab
             s->reapply_target_dac == \old(d->reapply_target_dac) &&
             s->cmd_q8 == \old(d->cmd_q8) && s->situation == \old(d->situation);
     ensures out->valve_dac == \old(d->cmd_q8) / 256 && out->situation == \old(d->situation) &&
-            out->faults == \old(v->faults) &&
+            out->faults == \old(d->faults) &&
             out->antiskid_inop == (\old(v->armed) == 0 || \old(v->wheel_valid) == 0 ? 1 : 0);
 */
 static void store_state(abs_state_t *s, abs_output_t *out, const abs_decision_t *d,
@@ -575,10 +636,16 @@ static void store_state(abs_state_t *s, abs_output_t *out, const abs_decision_t 
     s->reapply_target_dac = n.reapply_target_dac;
     s->cmd_q8 = n.cmd_q8;
     s->situation = n.situation;
+    s->nose_quiet = n.nose_quiet;
+    s->nose_dead = n.nose_dead;
     out->valve_dac = (uint16_t)(n.cmd_q8 / 256u);
     out->situation = n.situation;
-    out->faults = in.faults;
+    out->faults = n.faults;
     out->antiskid_inop = (in.armed == 0u || in.wheel_valid == 0u) ? 1u : 0u;
+    /* the invariant part by part: one small goal each instead of one large one */
+    //@ assert abs_scaling_ok(s) && abs_rates_ok(s);
+    //@ assert abs_ring_ok(s);
+    //@ assert abs_speeds_ok(s) && abs_nose_ok(s);
 }
 
 /* Every stage before store_state reads the state as it was at entry. */
@@ -588,6 +655,7 @@ void abs_step(abs_state_t *s, const abs_params_t *p, const abs_frame_t *in, abs_
     validate_inputs(in, s->wheel_max_pulses, s->nose_max_pulses, s->wow, s->last_wheel_pulses, &v);
     abs_decision_t d;
     measure_speeds(s, v.wheel_pulses, v.nose_pulses, &d);
+    nose_monitor(s, &v, p->spinup_speed_mmps, &d);
     decide_mode(s, p, &v, &d);
     decide_recovery(s, &v, in->brake_pressure_adc, &d);
     decide_command(s, p, &v, &d);

@@ -46,6 +46,8 @@ typedef struct abs_state {
     uint32_t wheel_sum_max;    /* window * wheel_max_pulses: largest windowed pulse sum */
     uint32_t nose_sum_max;     /* window * nose_max_pulses */
     uint32_t ref_ramp_mmps;    /* reference fall limit per period, mm/s */
+    uint32_t ref_fault_ramp_mmps; /* the same while the nose sensor is failed (SR-14) */
+    uint16_t nose_dead_periods; /* silent nose-sensor periods that declare it failed */
     uint32_t press_scale_q12;  /* pressure ADC count -> DAC count, Q12 */
     uint32_t drop_q8;          /* rates per period, DAC counts Q8 */
     uint32_t release_q8;
@@ -83,6 +85,8 @@ typedef struct abs_state {
     uint8_t recovering;        /* 9E pending: re-apply towards the onset pressure */
     uint8_t modulating;        /* last period ran the skid logic (not 1E/2E/pass-through) */
     uint8_t situation;         /* situation of the last period, 1..10 */
+    uint16_t nose_quiet;       /* consecutive silent nose-sensor periods (SR-14), saturating */
+    uint8_t nose_dead;         /* nose sensor declared failed (latched until abs_init) */
     uint8_t initialized;       /* 1 after a successful abs_init */
 } abs_state_t;
 
@@ -144,7 +148,9 @@ const char *abs_param_error_text(int code);
     ensures SR_08_apply_progress: out->situation == ABS_SIT_INCREASE && s->modulating == 1 ==>
               s->cmd_q8 >= \old(s->cmd_q8) + s->apply_q8 || s->cmd_q8 == \old(abs_demand(in)) * 256;
     ensures SR_08_hold_bounded: s->hold_left <= s->hold_periods;
-    ensures SR_10_fault_discretes: out->faults == \old(abs_fault_bits(in, s->wheel_max_pulses, s->nose_max_pulses));
+    ensures SR_10_fault_discretes: out->faults ==
+              \old(abs_fault_bits(in, s->wheel_max_pulses, s->nose_max_pulses)) +
+              (s->nose_dead == 1 && \old(in->nose_pulses) <= s->nose_max_pulses ? ABS_FAULT_NOSE_SENSOR : 0);
     ensures SR_10_wheel_fault: \old(in->wheel_pulses) > s->wheel_max_pulses ==>
               abs_fault_set(out->faults, ABS_FAULT_WHEEL_SENSOR) && out->antiskid_inop == 1 && s->modulating == 0;
     ensures SR_10_nose_fault: \old(in->nose_pulses) > s->nose_max_pulses ==>
@@ -155,8 +161,14 @@ const char *abs_param_error_text(int code);
               \old(in->abs_switch) > 1) ==> abs_fault_set(out->faults, ABS_FAULT_INPUT_RANGE);
     ensures SR_10_no_false_fault: (\old(in->wheel_pulses) <= s->wheel_max_pulses &&
               \old(in->nose_pulses) <= s->nose_max_pulses && \old(in->brake_pressure_adc) < ABS_ADC_MAX &&
-              \old(in->pedal_adc) <= ABS_ADC_MAX && \old(in->weight_on_wheels) <= 1 && \old(in->abs_switch) <= 1) ==>
-              out->faults == 0;
+              \old(in->pedal_adc) <= ABS_ADC_MAX && \old(in->weight_on_wheels) <= 1 && \old(in->abs_switch) <= 1 &&
+              s->nose_dead == 0) ==> out->faults == 0;
+    ensures SR_14_latched: \old(s->nose_dead) == 1 ==> s->nose_dead == 1;
+    ensures SR_14_declared_when_silent: \old(s->nose_dead) == 0 && s->nose_dead == 1 ==>
+              s->nose_quiet == s->nose_dead_periods && \old(in->nose_pulses) == 0;
+    ensures SR_14_pulse_resets: \old(in->nose_pulses) != 0 ==> s->nose_quiet == 0;
+    ensures SR_14_fault_discrete: s->nose_dead == 1 ==> abs_fault_set(out->faults, ABS_FAULT_NOSE_SENSOR);
+    ensures SR_14_fault_ramp: s->nose_dead == 1 ==> s->ref_mmps >= \old(s->ref_mmps) - s->ref_fault_ramp_mmps;
     ensures SR_13_disarmed_passthrough: \old(in->abs_switch) != 1 && out->situation == ABS_SIT_INCREASE ==>
               out->valve_dac == \old(abs_demand(in)) && out->antiskid_inop == 1;
 */

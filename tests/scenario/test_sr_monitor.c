@@ -33,6 +33,7 @@ typedef struct monitor {
     long sr03_checked;   /* rows airborne */
     long sr06_checked;   /* rows in a skid situation */
     long sr10_fault_rows;
+    long sr14_fault_rows; /* rows with the nose sensor declared failed */
     long sr13_checked;   /* rows after the crew disarmed antiskid */
     double sr08_bound_s; /* recovery bound of SR-08 for these parameters */
     double recovering_s; /* time since the last skid with command below demand */
@@ -115,6 +116,21 @@ static int on_row(const sim_trace_row_t *r, void *ctx)
         (r->faults & ABS_FAULT_PRESSURE_SENSOR) == 0u) {
         return violation(m, r, "SR-10: saturated pressure transducer not flagged");
     }
+    /* SR-14: the NOSE fault only for a failed nose sensor, and a silent
+     * sensor (failed at speed on the ground) declared within nose_dead of
+     * failing, plus two periods of sampling */
+    double nose_t = m->sc->faults.nose_sensor_fail_time_s;
+    if ((r->faults & ABS_FAULT_NOSE_SENSOR) != 0u) {
+        m->sr14_fault_rows++;
+        if (nose_t < 0.0 || r->time_s < nose_t) {
+            return violation(m, r, "SR-14: nose-sensor fault without a failed sensor");
+        }
+    }
+    double declare_by = nose_t + (double)m->sc->abs.nose_dead_ms * 1e-3 +
+                        2.0 * m->sc->sim.control_period_s;
+    if (nose_t >= 0.0 && r->time_s >= declare_by && (r->faults & ABS_FAULT_NOSE_SENSOR) == 0u) {
+        return violation(m, r, "SR-14: silent nose sensor not declared failed");
+    }
     /* SR-08: once a skid has cleared (8E/9E/10E, on the ground, demand
      * unchanged) the command reaches demand again within the bound */
     int below = r->valve_command_pa < demand_pa - m->adc_lsb_pa - m->dac_lsb_pa;
@@ -183,7 +199,8 @@ static int cmp_str(const void *a, const void *b)
 
 /* Run every scenarios/NAME_on.ini under the monitor; fail on the first
  * violation with the scenario and the row that broke it. */
-static void run_all(long *sr06_rows, long *sr07_changes, long *sr10_rows, long *sr13_rows)
+static void run_all(long *sr06_rows, long *sr07_changes, long *sr10_rows, long *sr13_rows,
+                    long *sr14_rows)
 {
     static char names[MAX_SCENARIOS][256];
     const char *sorted[MAX_SCENARIOS];
@@ -206,6 +223,7 @@ static void run_all(long *sr06_rows, long *sr07_changes, long *sr10_rows, long *
     *sr06_rows = 0;
     *sr07_changes = 0;
     *sr10_rows = 0;
+    *sr14_rows = 0;
     *sr13_rows = 0;
     for (size_t i = 0; i < count; ++i) {
         static scenario_file_t f;
@@ -238,25 +256,28 @@ static void run_all(long *sr06_rows, long *sr07_changes, long *sr10_rows, long *
         *sr06_rows += m.sr06_checked;
         *sr07_changes += m.sr07_changes;
         *sr10_rows += m.sr10_fault_rows;
+        *sr14_rows += m.sr14_fault_rows;
         *sr13_rows += m.sr13_checked;
         print_message("%-36s rows %6ld  skid rows %5ld  longest recovery %.3f s (bound %.3f s)\n",
                       sorted[i], m.rows, m.sr06_checked, m.max_recovering_s, m.sr08_bound_s);
     }
 }
 
-static void test_SR_01_SR_02_SR_03_SR_04_SR_05_SR_06_SR_07_SR_08_SR_09_SR_10_SR_13_closed_loop_monitor(void **state)
+static void test_SR_01_SR_02_SR_03_SR_04_SR_05_SR_06_SR_07_SR_08_SR_09_SR_10_SR_13_SR_14_closed_loop_monitor(void **state)
 {
     (void)state;
     long sr06_rows;
     long sr07_changes;
     long sr10_rows;
     long sr13_rows;
-    run_all(&sr06_rows, &sr07_changes, &sr10_rows, &sr13_rows);
+    long sr14_rows;
+    run_all(&sr06_rows, &sr07_changes, &sr10_rows, &sr13_rows, &sr14_rows);
     /* the campaign must really exercise the skid, fault and disarm predicates */
     assert_true(sr06_rows > 0);
     assert_true(sr07_changes > 0);
     assert_true(sr10_rows > 0);
     assert_true(sr13_rows > 0);
+    assert_true(sr14_rows > 0);
 }
 
 /* SR-11 at the simulator boundary: a unit whose parameters abs_init refuses
@@ -289,7 +310,7 @@ static void test_SR_11_simulator_refuses_invalid_abs_parameters(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_SR_01_SR_02_SR_03_SR_04_SR_05_SR_06_SR_07_SR_08_SR_09_SR_10_SR_13_closed_loop_monitor),
+        cmocka_unit_test(test_SR_01_SR_02_SR_03_SR_04_SR_05_SR_06_SR_07_SR_08_SR_09_SR_10_SR_13_SR_14_closed_loop_monitor),
         cmocka_unit_test(test_SR_11_simulator_refuses_invalid_abs_parameters),
     };
     return cmocka_run_group_tests_name("sr_monitor", tests, NULL, NULL);

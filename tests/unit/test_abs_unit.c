@@ -1,6 +1,6 @@
 /* test_abs_unit.c -- abs_init validation and abs_step over scripted wheel /
  * reference speed profiles: every situation and transition, the safety
- * requirements SR-01..SR-13 (test names carry the IDs), fault fallbacks. */
+ * requirements SR-01..SR-14 (test names carry the IDs), fault fallbacks. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -113,6 +113,29 @@ static void e_drop(abs_params_t *p) { p->drop_ratio_q10 = 1024u; }
 static void e_rates(abs_params_t *p) { p->apply_rate_kpa_per_s = p->reapply_rate_kpa_per_s - 1u; }
 static void e_hold(abs_params_t *p) { p->hold_ms = 1001u; }
 static void e_scaling(abs_params_t *p) { p->io.wheel_pulses_per_rev = 4096u; p->io.wheel_radius_mm = 100u; p->io.period_us = 10000u; p->sensor_max_mmps = 250000u; }
+static void e_nose_dead_lo(abs_params_t *p) { p->nose_dead_ms = 999u; }
+static void e_nose_dead_hi(abs_params_t *p) { p->nose_dead_ms = 10001u; }
+static void e_fault_ramp_lo(abs_params_t *p) { p->ref_fault_decel_mmps2 = 999u; }
+static void e_fault_ramp_order(abs_params_t *p) { p->ref_fault_decel_mmps2 = p->ref_decel_limit_mmps2 + 1u; }
+static void e_nose_edges_ok(abs_params_t *p) { p->nose_dead_ms = 1000u; p->ref_fault_decel_mmps2 = p->ref_decel_limit_mmps2; }
+static void e_nose_edges_ok2(abs_params_t *p) { p->nose_dead_ms = 10000u; p->ref_fault_decel_mmps2 = 1000u; }
+/* one per remaining range condition of check_io / check_thresholds, so that
+ * each condition alone refuses (MC/DC without relying on the fuzz corpus) */
+static void e_period_hi(abs_params_t *p) { p->io.period_us = 10001u; }
+static void e_wppr_hi(abs_params_t *p) { p->io.wheel_pulses_per_rev = 4097u; }
+static void e_nppr(abs_params_t *p) { p->io.nose_pulses_per_rev = 0u; }
+static void e_wradius(abs_params_t *p) { p->io.wheel_radius_mm = 99u; }
+static void e_supply(abs_params_t *p) { p->io.supply_kpa = 999u; }
+static void e_ref_decel(abs_params_t *p) { p->ref_decel_limit_mmps2 = 30001u; }
+static void e_low_speed(abs_params_t *p) { p->low_speed_mmps = 30001u; }
+static void e_spinup_speed(abs_params_t *p) { p->spinup_speed_mmps = 999u; }
+static void e_lock_min(abs_params_t *p) { p->lock_min_speed_mmps = 60001u; }
+static void e_lock_enter(abs_params_t *p) { p->lock_enter_ratio_q10 = 101u; }
+static void e_decel_enter(abs_params_t *p) { p->decel_enter_mmps2 = 1999u; p->decel_exit_mmps2 = 0u; }
+static void e_reapply_ratio(abs_params_t *p) { p->reapply_ratio_q10 = 1025u; }
+static void e_drop_rate(abs_params_t *p) { p->drop_rate_kpa_per_s = 999u; }
+static void e_release_rate(abs_params_t *p) { p->release_rate_kpa_per_s = 1000001u; }
+static void e_reapply_rate(abs_params_t *p) { p->reapply_rate_kpa_per_s = 99u; }
 static void e_edge_ok(abs_params_t *p) { p->window_periods = 32u; p->slip_exit_q10 = (uint16_t)(p->slip_enter_q10 - 1u); }
 
 static void test_SR_11_invalid_parameters_refused(void **state)
@@ -137,6 +160,28 @@ static void test_SR_11_invalid_parameters_refused(void **state)
     assert_int_equal(init_with(e_hold), ABS_PARAM_PRESSURE);
     assert_int_equal(init_with(e_scaling), ABS_PARAM_SCALING);
     assert_int_equal(init_with(e_edge_ok), ABS_PARAM_OK);
+    assert_int_equal(init_with(e_period_hi), ABS_PARAM_IO);
+    assert_int_equal(init_with(e_wppr_hi), ABS_PARAM_IO);
+    assert_int_equal(init_with(e_nppr), ABS_PARAM_IO);
+    assert_int_equal(init_with(e_wradius), ABS_PARAM_IO);
+    assert_int_equal(init_with(e_supply), ABS_PARAM_IO);
+    assert_int_equal(init_with(e_ref_decel), ABS_PARAM_SPEED);
+    assert_int_equal(init_with(e_low_speed), ABS_PARAM_SPEED);
+    assert_int_equal(init_with(e_spinup_speed), ABS_PARAM_SPEED);
+    assert_int_equal(init_with(e_lock_min), ABS_PARAM_SPEED);
+    assert_int_equal(init_with(e_lock_enter), ABS_PARAM_LOCK);
+    assert_int_equal(init_with(e_decel_enter), ABS_PARAM_DECEL);
+    assert_int_equal(init_with(e_reapply_ratio), ABS_PARAM_PRESSURE);
+    assert_int_equal(init_with(e_drop_rate), ABS_PARAM_PRESSURE);
+    assert_int_equal(init_with(e_release_rate), ABS_PARAM_PRESSURE);
+    assert_int_equal(init_with(e_reapply_rate), ABS_PARAM_PRESSURE);
+    /* SR-14 parameters, one LSB outside and exactly at each bound */
+    assert_int_equal(init_with(e_nose_dead_lo), ABS_PARAM_SPEED);
+    assert_int_equal(init_with(e_nose_dead_hi), ABS_PARAM_SPEED);
+    assert_int_equal(init_with(e_fault_ramp_lo), ABS_PARAM_SPEED);
+    assert_int_equal(init_with(e_fault_ramp_order), ABS_PARAM_SPEED);
+    assert_int_equal(init_with(e_nose_edges_ok), ABS_PARAM_OK);
+    assert_int_equal(init_with(e_nose_edges_ok2), ABS_PARAM_OK);
 }
 
 /* ---------- prohibitions ---------- */
@@ -506,10 +551,112 @@ static void test_SR_10_nose_sensor_invalid_reference_fallback(void **state)
         assert_true(r.out.faults & ABS_FAULT_NOSE_SENSOR);
         assert_int_equal(r.out.antiskid_inop, 0u); /* degraded, still protecting */
     }
-    /* reference falls no faster than the ramp limit, never below the wheel */
-    int32_t ramp = (int32_t)r.s.ref_ramp_mmps;
+    /* reference falls no faster than the (fault) ramp limit, never below the wheel */
+    int32_t ramp = (int32_t)r.s.ref_fault_ramp_mmps;
+    assert_true(r.s.ref_fault_ramp_mmps < r.s.ref_ramp_mmps);
     assert_true(r.s.ref_mmps >= ref0 - 50 * ramp);
     assert_true(r.s.ref_mmps >= r.s.wheel_mmps);
+}
+
+/* Rolls with the nose sensor silent (in-range count 0) for `periods`. */
+static void silent_nose_periods(rig_t *r, int periods, double wheel_mps)
+{
+    for (int i = 0; i < periods; i++) {
+        rig_step(r, wheel_mps, 0.0, 1023u, 1u, 1u);
+    }
+}
+
+static void test_SR_14_silent_nose_sensor_declared_failed(void **state)
+{
+    (void)state;
+    rig_t r;
+    rig_init(&r);
+    rig_rollout(&r, 60.0);
+    const int n = (int)r.s.nose_dead_periods;
+    assert_int_equal(n, 2500); /* 5 s of 2 ms periods */
+    silent_nose_periods(&r, n - 1, 55.0);
+    assert_int_equal(r.s.nose_quiet, (unsigned)(n - 1));
+    assert_int_equal(r.s.nose_dead, 0u);
+    assert_false(r.out.faults & ABS_FAULT_NOSE_SENSOR); /* one period short: not yet */
+    silent_nose_periods(&r, 1, 55.0);
+    assert_int_equal(r.s.nose_dead, 1u);
+    assert_int_equal(r.out.faults, ABS_FAULT_NOSE_SENSOR);
+    assert_int_equal(r.out.antiskid_inop, 0u); /* degraded, still protecting */
+    silent_nose_periods(&r, 1, 55.0); /* the count saturates at nose_dead */
+    assert_int_equal(r.s.nose_quiet, (unsigned)n);
+    assert_int_equal(r.out.faults, ABS_FAULT_NOSE_SENSOR);
+}
+
+static void test_SR_14_nose_pulse_restarts_the_count(void **state)
+{
+    (void)state;
+    rig_t r;
+    rig_init(&r);
+    rig_rollout(&r, 60.0);
+    const int n = (int)r.s.nose_dead_periods;
+    silent_nose_periods(&r, n - 1, 55.0);
+    abs_frame_t f = {500u, 1023u, 100u, 1u, 1u, 1u}; /* one nose pulse */
+    abs_step(&r.s, &r.p, &f, &r.out);
+    assert_int_equal(r.s.nose_quiet, 0u);
+    silent_nose_periods(&r, n - 1, 55.0);
+    assert_int_equal(r.s.nose_dead, 0u);
+    assert_int_equal(r.out.faults, 0u);
+}
+
+static void test_SR_14_no_declaration_below_spinup_speed_or_airborne(void **state)
+{
+    (void)state;
+    rig_t r;
+    rig_init(&r);
+    rig_rollout(&r, 60.0);
+    const int n = (int)r.s.nose_dead_periods;
+    /* wheel just below spin-up speed (15 m/s): a taxiing nose wheel may read 0 */
+    silent_nose_periods(&r, n + 10, 14.5);
+    assert_int_equal(r.s.nose_quiet, 0u);
+    assert_int_equal(r.s.nose_dead, 0u);
+    /* a failed wheel sensor (count out of range) gives no speed to compare with */
+    silent_nose_periods(&r, 10, 55.0);
+    assert_int_equal(r.s.nose_quiet, 10u);
+    abs_frame_t bad_wheel = {500u, 1023u, (uint16_t)(r.s.wheel_max_pulses + 1u), 0u, 1u, 1u};
+    abs_step(&r.s, &r.p, &bad_wheel, &r.out);
+    assert_int_equal(r.s.nose_quiet, 0u);
+    /* airborne (no weight on wheels): the nose wheel does not turn */
+    for (int i = 0; i < n + 10; i++) {
+        rig_step(&r, 60.0, 0.0, 0u, 0u, 1u);
+    }
+    assert_int_equal(r.s.nose_dead, 0u);
+    assert_int_equal(r.out.faults, 0u);
+}
+
+static void test_SR_14_failure_latched_and_fault_ramp_used(void **state)
+{
+    (void)state;
+    rig_t r;
+    rig_init(&r);
+    rig_rollout(&r, 60.0);
+    silent_nose_periods(&r, (int)r.s.nose_dead_periods, 55.0);
+    assert_int_equal(r.s.nose_dead, 1u);
+    /* the sensor reads again: still failed, reference ignores it */
+    for (int i = 0; i < 100; i++) {
+        rig_step(&r, 55.0, 80.0, 1023u, 1u, 1u);
+        assert_true(r.out.faults & ABS_FAULT_NOSE_SENSOR);
+    }
+    assert_int_equal(r.s.nose_dead, 1u);
+    assert_true(r.s.ref_mmps < 60000); /* not the 80 m/s nose reading */
+    /* a count out of range as well: the NOSE bit once, not twice */
+    abs_frame_t bad_nose = {500u, 1023u, 100u, (uint16_t)(r.s.nose_max_pulses + 1u), 1u, 1u};
+    abs_step(&r.s, &r.p, &bad_nose, &r.out);
+    assert_int_equal(r.out.faults, ABS_FAULT_NOSE_SENSOR);
+    /* wheel stops: the reference falls by the fault ramp per period */
+    int32_t ref0 = r.s.ref_mmps;
+    abs_frame_t f = {500u, 1023u, 0u, 0u, 1u, 1u};
+    abs_step(&r.s, &r.p, &f, &r.out);
+    assert_int_equal(r.s.ref_mmps, ref0 - (int32_t)r.s.ref_fault_ramp_mmps);
+    assert_int_equal(r.s.ref_fault_ramp_mmps, 8u); /* 4 m/s^2 x 2 ms */
+    /* until abs_init: a new landing starts with a trusted sensor */
+    assert_int_equal(abs_init(&r.s, &r.p), ABS_PARAM_OK);
+    assert_int_equal(r.s.nose_dead, 0u);
+    assert_int_equal(r.s.nose_quiet, 0u);
 }
 
 static void test_SR_10_pressure_adc_saturated(void **state)
@@ -573,6 +720,10 @@ int main(void)
         cmocka_unit_test(test_SR_10_wheel_count_out_of_range),
         cmocka_unit_test(test_SR_10_nose_sensor_invalid_reference_fallback),
         cmocka_unit_test(test_SR_10_pressure_adc_saturated),
+        cmocka_unit_test(test_SR_14_silent_nose_sensor_declared_failed),
+        cmocka_unit_test(test_SR_14_nose_pulse_restarts_the_count),
+        cmocka_unit_test(test_SR_14_no_declaration_below_spinup_speed_or_airborne),
+        cmocka_unit_test(test_SR_14_failure_latched_and_fault_ramp_used),
         cmocka_unit_test(test_SR_10_pedal_and_discretes_out_of_range),
     };
     return cmocka_run_group_tests_name("abs_unit", tests, NULL, NULL);
