@@ -61,18 +61,21 @@ PROOF_plant-real_SRCS  := $(PLANT_PROOF_SRCS)
 # stages); true only when doubles are reals, so read by this module alone.
 PLANT_REAL_CPP   := -cpp-extra-args="-Isrc/plant -DPLANT_PROOF_REAL"
 PROOF_plant-real_FLAGS := $(PLANT_REAL_CPP) $(PLANT_WP_BASE) -wp-rte -wp-smoke-tests \
-                          -wp-model typed+real -wp-prop=-finite_d_exact -wp-prover cvc5,cvc4 -wp-timeout 10 -wp-par 1
+                          -wp-model typed+real -wp-prover cvc5,cvc4 -wp-timeout 10 -wp-par 2
 PROOF_plant-real_MODEL := typed+real (fallback)
 # Three parts, one Frama-C run each, that `make -j2` spreads over both cores
 # (the replay is WP's own goal simplification, single-threaded per run):
 # the two heaviest functions, the next three, and the rest (-wp-skip-fct of
-# both lists: every function in exactly one part, the lemmas in "rest").
-PROOF_plant-real_PARTS  := solve step rest
+# both lists: every function in exactly one part) and the lemmas, which a
+# function selection leaves out.
+PROOF_plant-real_PARTS  := solve step rest lemmas
 PLANT_REAL_SOLVE := linsolve,rpcs_step
 PLANT_REAL_STEP  := rpcs_rhs,wheel_step,plant_state_first_violation
-PROOF_plant-real_solve_FLAGS := -wp-fct $(PLANT_REAL_SOLVE)
-PROOF_plant-real_step_FLAGS  := -wp-fct $(PLANT_REAL_STEP)
-PROOF_plant-real_rest_FLAGS  := -wp-skip-fct $(PLANT_REAL_SOLVE),$(PLANT_REAL_STEP)
+# (finite_d_exact is the IEEE module's property: left out of the functions)
+PROOF_plant-real_solve_FLAGS := -wp-fct $(PLANT_REAL_SOLVE) -wp-prop=-finite_d_exact
+PROOF_plant-real_step_FLAGS  := -wp-fct $(PLANT_REAL_STEP) -wp-prop=-finite_d_exact
+PROOF_plant-real_rest_FLAGS  := -wp-skip-fct $(PLANT_REAL_SOLVE),$(PLANT_REAL_STEP) -wp-prop=-finite_d_exact
+PROOF_plant-real_lemmas_FLAGS := -wp-prop=@lemma
 
 # $(1) module, $(2) cache mode (update | offline)
 define plant_proof_run

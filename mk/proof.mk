@@ -20,10 +20,10 @@ export WHY3CONFIG := $(CURDIR)/$(PROOF_DIR)/why3.conf
 # Fixed settings: the same for update and replay so cache keys match.
 WP_PROVERS    ?= z3,cvc4,cvc5
 WP_TIMEOUT    ?= 10
-# one prover at a time per Frama-C run: a module's parts run side by side
-# (make -j2), so two provers share the two cores; more would make the
-# provers' time limits depend on the load
-WP_PAR        ?= 1
+# two provers at a time per run: WP then races z3 against cvc4 on a goal
+# (one prover at a time tries z3 first, and z3 needs 4-8 s on goals cvc4
+# proves in 0.1 s)
+WP_PAR        ?= 2
 WP_COMMON     := -wp -wp-rte -warn-signed-overflow -warn-signed-downcast \
                  -warn-unsigned-overflow -warn-unsigned-downcast \
                  -wp-smoke-tests -wp-prover $(WP_PROVERS) -wp-timeout $(WP_TIMEOUT) \
@@ -39,18 +39,21 @@ PROOF_controller_FLAGS := -cpp-extra-args="-Isrc/controller -Ispec"
 # -wp-prover qed (docs/controller.md "Proofs"), variable elimination
 # (-wp-let, the default) costs 3-7x more than it saves on the big stages
 # below, whose goals the provers then discharge without it; abs_step's
-# composition and measure_speeds' loops need it, and without it
-# check_thresholds' goals cost z3 6 s each instead of Qed milliseconds. "stages" names the
+# composition and measure_speeds' loops need it, and store_state's ring
+# invariant (one slot written at a variable index) is not proved without it. "stages" names the
 # functions, "rest" is its complement (-wp-skip-fct), so every function is in
-# exactly one part and the lemmas are in "rest".
-PROOF_controller_PARTS := stages rest
-PROOF_controller_NOLET := decide_command decide_mode validate_inputs store_state decide_recovery
+# exactly one part; "lemmas" proves the lemmas, which a function selection
+# leaves out.
+PROOF_controller_PARTS := stages rest lemmas
+PROOF_controller_NOLET := decide_command decide_mode validate_inputs decide_recovery
 PROOF_COMMA := ,
 PROOF_EMPTY :=
 PROOF_SPACE := $(PROOF_EMPTY) $(PROOF_EMPTY)
 PROOF_controller_NOLET_LIST := $(subst $(PROOF_SPACE),$(PROOF_COMMA),$(strip $(PROOF_controller_NOLET)))
 PROOF_controller_stages_FLAGS := -wp-fct $(PROOF_controller_NOLET_LIST) -wp-no-let
 PROOF_controller_rest_FLAGS   := -wp-skip-fct $(PROOF_controller_NOLET_LIST)
+# a function selection (-wp-fct or -wp-skip-fct) leaves the lemmas out
+PROOF_controller_lemmas_FLAGS := -wp-prop=@lemma
 
 # $(1) module, $(2) part, $(3) cache mode (update | offline): one Frama-C
 # run; its exit code is kept for the merge (proof_merge), which gates.

@@ -36,6 +36,17 @@
 
     predicate abs_params_ok(abs_params_t *p) = abs_io_ok(&p->io) && abs_thresholds_ok(p);
 
+    // SR-11: the speed group of abs_thresholds_ok (ABS_PARAM_SPEED), which
+    // speed_params_ok checks on its own
+    predicate abs_speed_params_ok(abs_params_t *p) =
+      50000 <= p->sensor_max_mmps <= 250000 &&
+      1000 <= p->ref_decel_limit_mmps2 <= 30000 &&
+      1000 <= p->nose_dead_ms <= 10000 &&
+      1000 <= p->ref_fault_decel_mmps2 <= p->ref_decel_limit_mmps2 &&
+      p->low_speed_mmps <= 30000 &&
+      1000 <= p->spinup_speed_mmps <= 60000 &&
+      1000 <= p->lock_min_speed_mmps <= 60000;
+
     // sensor scaling derived at init: the 32-bit step arithmetic stays in range
     predicate abs_scaling_vals(integer window, integer wmax, integer nmax, integer wsum,
                                integer nsum, integer wscale, integer nscale, integer dk) =

@@ -58,6 +58,27 @@ static int check_io(const abs_io_config_t *io)
     return ABS_PARAM_OK;
 }
 
+/* The speed group on its own: each range condition adds the path of the
+ * ones before it to every goal of the function, and one function with all
+ * of them left z3 6 s per memory-access goal. */
+/*@ requires \valid_read(p);
+    assigns \nothing;
+    ensures 0 <= \result <= 1 && (\result == 1 <==> abs_speed_params_ok(p));
+*/
+static int speed_params_ok(const abs_params_t *p)
+{
+    if (!in_range_u32(p->sensor_max_mmps, 50000u, 250000u) ||
+        !in_range_u32(p->ref_decel_limit_mmps2, 1000u, 30000u) ||
+        !in_range_u32(p->ref_fault_decel_mmps2, 1000u, p->ref_decel_limit_mmps2) ||
+        !in_range_u32(p->nose_dead_ms, 1000u, 10000u) ||
+        p->low_speed_mmps > 30000u ||
+        !in_range_u32(p->spinup_speed_mmps, 1000u, 60000u) ||
+        !in_range_u32(p->lock_min_speed_mmps, 1000u, 60000u)) {
+        return 0;
+    }
+    return 1;
+}
+
 /*@ requires \valid_read(p);
     assigns \nothing;
     ensures 0 <= \result < ABS_PARAM_COUNT && \result != ABS_PARAM_IO && \result != ABS_PARAM_SCALING;
@@ -68,13 +89,7 @@ static int check_thresholds(const abs_params_t *p)
     if (!in_range_u32(p->window_periods, 4u, ABS_WINDOW_MAX)) {
         return ABS_PARAM_WINDOW;
     }
-    if (!in_range_u32(p->sensor_max_mmps, 50000u, 250000u) ||
-        !in_range_u32(p->ref_decel_limit_mmps2, 1000u, 30000u) ||
-        !in_range_u32(p->ref_fault_decel_mmps2, 1000u, p->ref_decel_limit_mmps2) ||
-        !in_range_u32(p->nose_dead_ms, 1000u, 10000u) ||
-        p->low_speed_mmps > 30000u ||
-        !in_range_u32(p->spinup_speed_mmps, 1000u, 60000u) ||
-        !in_range_u32(p->lock_min_speed_mmps, 1000u, 60000u)) {
+    if (speed_params_ok(p) == 0) {
         return ABS_PARAM_SPEED;
     }
     if (!in_range_u32(p->spinup_ratio_q10, 512u, 1024u) || p->spinup_timeout_ms > 10000u) {
@@ -221,12 +236,14 @@ static int scaling_fits(uint64_t n, uint64_t wmax, uint64_t nmax, uint64_t wscal
 /*@ requires ms <= 10000 && 500 <= t_us <= 10000;
     assigns \nothing;
     ensures \result == (ms * 1000) / t_us && \result <= 20000;
+    ensures ms >= 10 ==> \result >= 1;
 */
 static uint32_t periods_of_ms(uint32_t ms, uint32_t t_us)
 {
     const uint32_t us = ms * 1000u;
     //@ assert (us / t_us) * t_us <= us <= 10000000;
     //@ assert (us / t_us) * 500 <= (us / t_us) * t_us;
+    //@ assert us >= t_us ==> us / t_us >= 1;
     return us / t_us;
 }
 
@@ -295,7 +312,7 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
     const uint32_t fault_ramp = ramp_per_period(p->ref_fault_decel_mmps2, p->io.period_us);
     const uint32_t nose_dead = periods_of_ms(p->nose_dead_ms, p->io.period_us);
     //@ assert fault_ramp <= ramp;
-    //@ assert nose_dead >= 100;
+    //@ assert nose_dead >= 1;
     //@ assert abs_rates_vals(ramp, press, drop, release, reapply, apply);
     s->window = (uint16_t)n;
     s->wheel_max_pulses = (uint16_t)wmax;

@@ -228,6 +228,7 @@ static void measure_speeds(const abs_state_t *s, uint16_t wheel_pulses, uint16_t
     requires abs_nose_ok(s);
     requires abs_measure_ok(d, s->wheel_max_pulses, s->nose_max_pulses);
     requires v->wow <= 1 && v->wheel_valid <= 1 && v->nose_valid <= 1 && v->faults <= 15;
+    requires v->nose_valid == 1 <==> !abs_fault_set(v->faults, ABS_FAULT_NOSE_SENSOR);
     requires spinup_mmps <= 60000;
     assigns d->nose_quiet, d->nose_dead, d->faults;
     ensures abs_nose_mon_ok(d, s->nose_dead_periods);
@@ -240,6 +241,11 @@ static void measure_speeds(const abs_state_t *s, uint16_t wheel_pulses, uint16_t
               (s->nose_dead == 1 || d->nose_quiet == s->nose_dead_periods);
     ensures SR_14_fault_bit: d->faults ==
               v->faults + (d->nose_dead == 1 && v->nose_valid == 1 ? ABS_FAULT_NOSE_SENSOR : 0);
+    ensures SR_14_fault_bit_set: d->nose_dead == 1 ==> abs_fault_set(d->faults, ABS_FAULT_NOSE_SENSOR);
+    ensures SR_10_other_bits_kept:
+              (abs_fault_set(d->faults, ABS_FAULT_WHEEL_SENSOR) <==> abs_fault_set(v->faults, ABS_FAULT_WHEEL_SENSOR)) &&
+              (abs_fault_set(d->faults, ABS_FAULT_PRESSURE_SENSOR) <==> abs_fault_set(v->faults, ABS_FAULT_PRESSURE_SENSOR)) &&
+              (abs_fault_set(d->faults, ABS_FAULT_INPUT_RANGE) <==> abs_fault_set(v->faults, ABS_FAULT_INPUT_RANGE));
 */
 static void nose_monitor(const abs_state_t *s, const abs_inputs_t *v, uint32_t spinup_mmps,
                          abs_decision_t *d)
@@ -576,6 +582,21 @@ static void decide_command(const abs_state_t *s, const abs_params_t *p, const ab
     d->cmd_q8 = clamp_to_demand(law, v->demand_dac);
 }
 
+/* The new counts into ring slot `head`, on their own so that the provers
+ * see the one store at a variable index without the scalar stores of
+ * store_state (with them, no prover showed the ring invariant in 10 s). */
+/*@ requires \valid(s) && head < ABS_RING_SIZE;
+    requires abs_ring_ok(s) && s->wheel_max_pulses <= 4096 && s->nose_max_pulses <= 4096;
+    requires wheel <= s->wheel_max_pulses && nose <= s->nose_max_pulses;
+    assigns s->wheel_ring[head], s->nose_ring[head];
+    ensures abs_ring_ok(s);
+*/
+static void store_counts(abs_state_t *s, uint16_t head, uint16_t wheel, uint16_t nose)
+{
+    s->wheel_ring[head] = (int16_t)wheel;
+    s->nose_ring[head] = (int16_t)nose;
+}
+
 /* Writes the period's values back into the state and the output frame: the
  * one place where the step stores (the new counts into ring slot d->head,
  * then the scalars). Its postconditions restate what it wrote, at entry
@@ -590,7 +611,16 @@ static void decide_command(const abs_state_t *s, const abs_params_t *p, const ab
             s->ref_mmps, s->since_wow, s->wow, s->spun_up, s->modulating, s->lock_flag,
             s->decel_flag, s->slip_flag, s->onset_dac, s->recovering, s->hold_left,
             s->reapply_target_dac, s->cmd_q8, s->situation, s->nose_quiet, s->nose_dead, *out;
-    ensures abs_state_ok(s);
+    // abs_state_ok(s), part by part (one goal for all of it timed out)
+    ensures s->initialized == 1 && abs_scaling_ok(s) && abs_rates_ok(s);
+    ensures abs_ring_ok(s);
+    ensures abs_speeds_ok(s) && abs_nose_ok(s);
+    ensures s->head < ABS_RING_SIZE && s->last_wheel_pulses <= s->wheel_max_pulses &&
+            s->cmd_q8 <= ABS_CMD_Q8_MAX && s->onset_dac <= ABS_DAC_MAX &&
+            s->reapply_target_dac <= ABS_DAC_MAX && s->hold_left <= s->hold_periods;
+    ensures s->wow <= 1 && s->spun_up <= 1 && s->decel_flag <= 1 && s->slip_flag <= 1 &&
+            s->lock_flag <= 1 && s->recovering <= 1 && s->modulating <= 1 &&
+            1 <= s->situation <= 10;
     ensures s->wheel_max_pulses == \old(s->wheel_max_pulses) &&
             s->nose_max_pulses == \old(s->nose_max_pulses) &&
             s->hold_periods == \old(s->hold_periods) &&
@@ -614,8 +644,7 @@ static void store_state(abs_state_t *s, abs_output_t *out, const abs_decision_t 
     /* read both records whole before the first store: no aliasing argument */
     const abs_decision_t n = *d;
     const abs_inputs_t in = *v;
-    s->wheel_ring[n.head] = (int16_t)n.wheel_pulses;
-    s->nose_ring[n.head] = (int16_t)n.nose_pulses;
+    store_counts(s, n.head, n.wheel_pulses, n.nose_pulses);
     s->head = n.head;
     /* a bad count arrives here as the last good one (validate_inputs) */
     s->last_wheel_pulses = n.wheel_pulses;
