@@ -23,3 +23,9 @@ LIB        := $(BUILD)/libskidproof.a
 BIN        := $(BUILD)/skidproof
 
 CHECK_TARGETS :=
+
+# a space-separated list as a comma-separated one: $(call comma_list,a b c)
+MK_COMMA := ,
+MK_EMPTY :=
+MK_SPACE := $(MK_EMPTY) $(MK_EMPTY)
+comma_list = $(subst $(MK_SPACE),$(MK_COMMA),$(strip $(1)))

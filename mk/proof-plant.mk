@@ -50,10 +50,7 @@ PLANT_IEEE_FCTS := clampd slip_of shape_pos mu_shape mu_shape_slope \
                    table_segment mu_ratio_of_slip mu_ratio_slope \
                    mu_of_slip mu_peak_slip mu_max_at brake_stack_force brake_play brake_torque \
                    ranges_ok finite_d is_flag valve_spool_target piston_spring_force rpcs_clamp
-PLANT_COMMA := ,
-PLANT_EMPTY :=
-PLANT_SPACE := $(PLANT_EMPTY) $(PLANT_EMPTY)
-PROOF_plant-ieee_FLAGS += -wp-fct $(subst $(PLANT_SPACE),$(PLANT_COMMA),$(strip $(PLANT_IEEE_FCTS)))
+PROOF_plant-ieee_FLAGS += -wp-fct $(call comma_list,$(PLANT_IEEE_FCTS))
 
 PROOF_plant-real_SRCS  := $(PLANT_PROOF_SRCS)
 # PLANT_PROOF_REAL: the real-valued models of friction_real.h / strut_real.h
@@ -76,6 +73,10 @@ PROOF_plant-real_solve_FLAGS := -wp-fct $(PLANT_REAL_SOLVE) -wp-prop=-finite_d_e
 PROOF_plant-real_step_FLAGS  := -wp-fct $(PLANT_REAL_STEP) -wp-prop=-finite_d_exact
 PROOF_plant-real_rest_FLAGS  := -wp-skip-fct $(PLANT_REAL_SOLVE),$(PLANT_REAL_STEP) -wp-prop=-finite_d_exact
 PROOF_plant-real_lemmas_FLAGS := -wp-prop=@lemma
+PROOF_plant-real_ENV         := WHY3CONFIG=$(PLANT_WHY3CONFIG)
+PROOF_plant-real_GATE        := tools/proof_report_module
+PROOF_plant-real_GATE_ARGS   := "$(PROOF_plant-real_MODEL)"
+PROOF_SPLIT_MODULES          += plant-real
 
 # $(1) module, $(2) cache mode (update | offline)
 define plant_proof_run
@@ -89,38 +90,6 @@ define plant_proof_run
 	tools/proof_report_module $(1) $(PROOF_REPORTS) $$((end - start)) $(2) $$rc "$(PROOF_$(1)_MODEL)"
 endef
 
-# $(1) module, $(2) part, $(3) cache mode: one Frama-C run of a module
-# split into parts; tools/wp_merge_parts.py then merges the parts' reports.
-define plant_part_run
-	@mkdir -p $(PROOF_REPORTS) $(PROOF_CACHE)/$(1)
-	@rm -f $(PROOF_REPORTS)/$(1).$(2).json
-	@WHY3CONFIG=$(PLANT_WHY3CONFIG) $(FRAMAC) $(PROOF_$(1)_FLAGS) $(PROOF_$(1)_$(2)_FLAGS) \
-	  $(PROOF_$(1)_SRCS) -wp-cache $(3) -wp-cache-dir $(PROOF_CACHE)/$(1) \
-	  -wp-report-json $(PROOF_REPORTS)/$(1).$(2).json \
-	  > $(PROOF_REPORTS)/$(1).$(2).$(3).log 2>&1; echo $$? > $(PROOF_REPORTS)/$(1).$(2).$(3).rc
-endef
-
-# $(1) module, $(2) cache mode: merge, per-goal tables, summary and gate.
-define plant_merge
-	@tools/wp_merge_parts.py $(1) $(PROOF_REPORTS) $(2) $(PROOF_$(1)_PARTS)
-	@start=$$(cat $(PROOF_REPORTS)/$(1).$(2).start); end=$$(date +%s); \
-	tools/proof_report_module $(1) $(PROOF_REPORTS) $$((end - start)) $(2) \
-	  $$(cat $(PROOF_REPORTS)/$(1).$(2).rc) "$(PROOF_$(1)_MODEL)"
-endef
-
-PLANT_REAL_PART_T := $(addprefix proof-plant-real-,$(PROOF_plant-real_PARTS))
-PLANT_REAL_REPLAY_PART_T := $(addprefix proof-replay-plant-real-,$(PROOF_plant-real_PARTS))
-.PHONY: $(PLANT_REAL_PART_T) $(PLANT_REAL_REPLAY_PART_T) proof-plant-real-start \
-        proof-replay-plant-real-start
-proof-plant-real-start:
-	@mkdir -p $(PROOF_REPORTS) && date +%s > $(PROOF_REPORTS)/plant-real.update.start
-proof-replay-plant-real-start:
-	@mkdir -p $(PROOF_REPORTS) && date +%s > $(PROOF_REPORTS)/plant-real.offline.start
-$(PLANT_REAL_PART_T): proof-plant-real-%: proof-plant-real-start
-	$(call plant_part_run,plant-real,$*,update)
-$(PLANT_REAL_REPLAY_PART_T): proof-replay-plant-real-%: proof-replay-plant-real-start
-	$(call plant_part_run,plant-real,$*,offline)
-
 .PHONY: proof-plant proof-replay-plant proof-plant-ieee proof-plant-real proof-replay-plant-ieee \
         proof-replay-plant-real proof-eva proof-replay-eva proof-report proof-versions
 
@@ -131,10 +100,6 @@ proof-plant-ieee:
 	$(call plant_proof_run,plant-ieee,update)
 proof-replay-plant-ieee:
 	$(call plant_proof_run,plant-ieee,offline)
-proof-plant-real: $(PLANT_REAL_PART_T)
-	$(call plant_merge,plant-real,update)
-proof-replay-plant-real: $(PLANT_REAL_REPLAY_PART_T)
-	$(call plant_merge,plant-real,offline)
 
 # Eva's result is cached by the hash of its inputs (proofs/eva/eva-run).
 proof-eva:

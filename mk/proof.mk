@@ -46,57 +46,65 @@ PROOF_controller_FLAGS := -cpp-extra-args="-Isrc/controller -Ispec"
 # leaves out.
 PROOF_controller_PARTS := stages rest lemmas
 PROOF_controller_NOLET := decide_command decide_mode validate_inputs decide_recovery
-PROOF_COMMA := ,
-PROOF_EMPTY :=
-PROOF_SPACE := $(PROOF_EMPTY) $(PROOF_EMPTY)
-PROOF_controller_NOLET_LIST := $(subst $(PROOF_SPACE),$(PROOF_COMMA),$(strip $(PROOF_controller_NOLET)))
+PROOF_controller_NOLET_LIST := $(call comma_list,$(PROOF_controller_NOLET))
 PROOF_controller_stages_FLAGS := -wp-fct $(PROOF_controller_NOLET_LIST) -wp-no-let
 PROOF_controller_rest_FLAGS   := -wp-skip-fct $(PROOF_controller_NOLET_LIST)
 # a function selection (-wp-fct or -wp-skip-fct) leaves the lemmas out
 PROOF_controller_lemmas_FLAGS := -wp-prop=@lemma
+
+PROOF_controller_COMMON := $(WP_COMMON)
+PROOF_controller_GATE   := $(PROOF_DIR)/wp-summary
+PROOF_SPLIT_MODULES     += controller
+
+# A module split into parts (PROOF_SPLIT_MODULES) defines PROOF_<m>_PARTS,
+# PROOF_<m>_<part>_FLAGS, PROOF_<m>_FLAGS / _SRCS / _COMMON, its gate
+# PROOF_<m>_GATE (+ _GATE_ARGS) and optionally PROOF_<m>_ENV (environment of
+# the Frama-C runs); proof_split_rules then makes its targets.
 
 # $(1) module, $(2) part, $(3) cache mode (update | offline): one Frama-C
 # run; its exit code is kept for the merge (proof_merge), which gates.
 define proof_part_run
 	@mkdir -p $(PROOF_REPORTS) $(PROOF_CACHE)/$(1)
 	@rm -f $(PROOF_REPORTS)/$(1).$(2).json
-	@$(FRAMAC) $(PROOF_$(1)_FLAGS) $(PROOF_$(1)_$(2)_FLAGS) $(PROOF_$(1)_SRCS) $(WP_COMMON) \
-	  -wp-cache $(3) -wp-cache-dir $(PROOF_CACHE)/$(1) \
+	@$(PROOF_$(1)_ENV) $(FRAMAC) $(PROOF_$(1)_FLAGS) $(PROOF_$(1)_$(2)_FLAGS) $(PROOF_$(1)_SRCS) \
+	  $(PROOF_$(1)_COMMON) -wp-cache $(3) -wp-cache-dir $(PROOF_CACHE)/$(1) \
 	  -wp-report-json $(PROOF_REPORTS)/$(1).$(2).json \
 	  > $(PROOF_REPORTS)/$(1).$(2).$(3).log 2>&1; echo $$? > $(PROOF_REPORTS)/$(1).$(2).$(3).rc
 endef
 
 # $(1) module, $(2) cache mode: the parts' reports merged into the module's
-# (tools/wp_merge_parts.py), then its CSV, summary line and gate. The time
-# is the module's wall time: from the first part's start (stamp file).
+# (tools/wp_merge_parts.py), then its gate (per-goal tables, summary line).
+# The time is the module's wall time: from the first part's start (stamp).
 define proof_merge
 	@tools/wp_merge_parts.py $(1) $(PROOF_REPORTS) $(2) $(PROOF_$(1)_PARTS)
 	@start=$$(cat $(PROOF_REPORTS)/$(1).$(2).start); end=$$(date +%s); \
-	$(PROOF_DIR)/wp-summary $(1) $(PROOF_REPORTS) $$((end - start)) $(2) \
-	  $$(cat $(PROOF_REPORTS)/$(1).$(2).rc)
+	$(PROOF_$(1)_GATE) $(1) $(PROOF_REPORTS) $$((end - start)) $(2) \
+	  $$(cat $(PROOF_REPORTS)/$(1).$(2).rc) $(PROOF_$(1)_GATE_ARGS)
 endef
+
+# $(1) module: proof-<m>-<part> / proof-replay-<m>-<part> (one run each, so
+# that make -j2 runs them side by side) and proof-<m> / proof-replay-<m>.
+define proof_split_rules
+.PHONY: $(addprefix proof-$(1)-,$(PROOF_$(1)_PARTS)) $(addprefix proof-replay-$(1)-,$(PROOF_$(1)_PARTS)) \
+        proof-$(1)-start proof-replay-$(1)-start
+proof-$(1)-start:
+	@mkdir -p $(PROOF_REPORTS) && date +%s > $(PROOF_REPORTS)/$(1).update.start
+proof-replay-$(1)-start:
+	@mkdir -p $(PROOF_REPORTS) && date +%s > $(PROOF_REPORTS)/$(1).offline.start
+$(addprefix proof-$(1)-,$(PROOF_$(1)_PARTS)): proof-$(1)-%: proof-$(1)-start
+	$$(call proof_part_run,$(1),$$*,update)
+$(addprefix proof-replay-$(1)-,$(PROOF_$(1)_PARTS)): proof-replay-$(1)-%: proof-replay-$(1)-start
+	$$(call proof_part_run,$(1),$$*,offline)
+proof-$(1): $(addprefix proof-$(1)-,$(PROOF_$(1)_PARTS))
+	$$(call proof_merge,$(1),update)
+proof-replay-$(1): $(addprefix proof-replay-$(1)-,$(PROOF_$(1)_PARTS))
+	$$(call proof_merge,$(1),offline)
+endef
+$(foreach m,$(PROOF_SPLIT_MODULES),$(eval $(call proof_split_rules,$(m))))
 
 .PHONY: proof proof-replay $(addprefix proof-,$(PROOF_MODULES)) $(addprefix proof-replay-,$(PROOF_MODULES))
 proof: $(addprefix proof-,$(PROOF_MODULES))
 proof-replay: $(addprefix proof-replay-,$(PROOF_MODULES))
-
-CONTROLLER_PART_T := $(addprefix proof-controller-,$(PROOF_controller_PARTS))
-CONTROLLER_REPLAY_PART_T := $(addprefix proof-replay-controller-,$(PROOF_controller_PARTS))
-.PHONY: $(CONTROLLER_PART_T) $(CONTROLLER_REPLAY_PART_T) proof-controller-start proof-replay-controller-start
-proof-controller-start:
-	@mkdir -p $(PROOF_REPORTS) && date +%s > $(PROOF_REPORTS)/controller.update.start
-proof-replay-controller-start:
-	@mkdir -p $(PROOF_REPORTS) && date +%s > $(PROOF_REPORTS)/controller.offline.start
-$(CONTROLLER_PART_T): proof-controller-%: proof-controller-start
-	$(call proof_part_run,controller,$*,update)
-$(CONTROLLER_REPLAY_PART_T): proof-replay-controller-%: proof-replay-controller-start
-	$(call proof_part_run,controller,$*,offline)
-
-proof-controller: $(CONTROLLER_PART_T)
-	$(call proof_merge,controller,update)
-
-proof-replay-controller: $(CONTROLLER_REPLAY_PART_T)
-	$(call proof_merge,controller,offline)
 
 # make check replays the modules two at a time (2 cores): its wall time is
 # then about the slowest module's (plant-real), not the sum of all four.
