@@ -58,7 +58,10 @@ PROOF_plant-real_SRCS  := $(PLANT_PROOF_SRCS)
 # stages); true only when doubles are reals, so read by this module alone.
 PLANT_REAL_CPP   := -cpp-extra-args="-Isrc/plant -DPLANT_PROOF_REAL"
 PROOF_plant-real_FLAGS := $(PLANT_REAL_CPP) $(PLANT_WP_BASE) -wp-rte -wp-smoke-tests \
-                          -wp-model typed+real -wp-prover cvc5,cvc4 -wp-timeout 10 -wp-par 2
+                          -wp-model typed+real -wp-timeout 10
+# cvc5 proves 646 of its goals, cvc4 11 (and both run every smoke test)
+PROOF_plant-real_update_SCHED  := -wp-prover cvc5,cvc4 -wp-par 2
+PROOF_plant-real_offline_SCHED := -wp-prover cvc5,cvc4 -wp-par 1
 PROOF_plant-real_MODEL := typed+real (fallback)
 # Three parts, one Frama-C run each, that `make -j2` spreads over both cores
 # (the replay is WP's own goal simplification, single-threaded per run):
@@ -81,8 +84,9 @@ PROOF_SPLIT_MODULES          += plant-real
 # $(1) module, $(2) cache mode (update | offline)
 define plant_proof_run
 	@mkdir -p $(PROOF_REPORTS) $(PROOF_CACHE)/$(1)
+	@rm -f $(PROOF_REPORTS)/$(1).json
 	@start=$$(date +%s); \
-	WHY3CONFIG=$(PLANT_WHY3CONFIG) $(FRAMAC) $(PROOF_$(1)_FLAGS) $(PROOF_$(1)_SRCS) \
+	WHY3CONFIG=$(PLANT_WHY3CONFIG) $(FRAMAC) $(WP_LOAD) $(PROOF_$(1)_FLAGS) $(PROOF_$(1)_SRCS) \
 	  -wp-cache $(2) -wp-cache-dir $(PROOF_CACHE)/$(1) \
 	  -wp-report-json $(PROOF_REPORTS)/$(1).json \
 	  > $(PROOF_REPORTS)/$(1).$(2).log 2>&1; rc=$$?; \
@@ -96,9 +100,9 @@ endef
 proof-plant: proof-plant-ieee proof-plant-real
 proof-replay-plant: proof-replay-plant-ieee proof-replay-plant-real
 
-proof-plant-ieee:
+proof-plant-ieee: $(WP_POLL_CMXS)
 	$(call plant_proof_run,plant-ieee,update)
-proof-replay-plant-ieee:
+proof-replay-plant-ieee: $(WP_POLL_CMXS)
 	$(call plant_proof_run,plant-ieee,offline)
 
 # Eva's result is cached by the hash of its inputs (proofs/eva/eva-run).

@@ -18,37 +18,60 @@ PROOF_CACHE   := $(PROOF_DIR)/cache
 export WHY3CONFIG := $(CURDIR)/$(PROOF_DIR)/why3.conf
 
 # Fixed settings: the same for update and replay so cache keys match.
-WP_PROVERS    ?= z3,cvc4,cvc5
 WP_TIMEOUT    ?= 10
-# two provers at a time per run: WP then races z3 against cvc4 on a goal
-# (one prover at a time tries z3 first, and z3 needs 4-8 s on goals cvc4
-# proves in 0.1 s)
-WP_PAR        ?= 2
 WP_COMMON     := -wp -wp-rte -warn-signed-overflow -warn-signed-downcast \
                  -warn-unsigned-overflow -warn-unsigned-downcast \
-                 -wp-smoke-tests -wp-prover $(WP_PROVERS) -wp-timeout $(WP_TIMEOUT) \
-                 -wp-par $(WP_PAR) -wp-no-dynamic
+                 -wp-smoke-tests -wp-timeout $(WP_TIMEOUT) -wp-no-dynamic
+
+# Scheduling: which provers in which order, how many at a time. A cache key
+# is one prover's task, whatever the order or -wp-par, so update and replay
+# may schedule differently (measured in docs/proofs.md "Replay time"):
+# - update: two provers at a time, WP then races z3 against cvc4 on a goal
+#   (one at a time tries z3 first, and z3 needs 4-8 s on goals cvc4 proves
+#   in 0.1 s);
+# - replay: one lookup at a time, the prover that proved most goals first,
+#   so a goal costs one lookup (each builds and hashes a Why3 task) instead
+#   of one per racing prover.
+WP_PROVERS    ?= z3,cvc4,cvc5
+WP_PAR        ?= 2
+PROOF_controller_update_SCHED  := -wp-prover $(WP_PROVERS) -wp-par $(WP_PAR)
+PROOF_controller_offline_SCHED := -wp-prover cvc4,z3,cvc5 -wp-par 1
+
+# Every WP run loads proofs/plugins/task_poll.ml: Frama-C's scheduler polls
+# every 1 ms instead of sleeping 50 ms per round (why: the file's comment).
+WP_POLL_CMXS  := $(BUILD)/proofs/task_poll.cmxs
+WP_LOAD       := -load-module $(CURDIR)/$(WP_POLL_CMXS)
+FRAMAC_LIBDIR  = $(shell $(FRAMAC) -print-lib-path)
+$(WP_POLL_CMXS): proofs/plugins/task_poll.ml | $(BUILD)/.bootstrapped
+	@mkdir -p $(dir $@)
+	@cp $< $(dir $@)
+	@cd $(dir $@) && ocamlopt -shared -w +a-70 -warn-error +a -I $(FRAMAC_LIBDIR) -o $(notdir $@) $(notdir $<)
 
 PROOF_MODULES += controller
 # Every function of the unit is in the gate: the laws (abs_law.c), init
 # (abs_init.c) and the step with all its stages (abs_step.c).
 PROOF_controller_SRCS  := src/controller/abs_law.c src/controller/abs_init.c src/controller/abs_step.c
 PROOF_controller_FLAGS := -cpp-extra-args="-Isrc/controller -Ispec"
-# Two parts, two Frama-C runs that `make -j2` puts on both cores. WP's
-# simplifier (Qed) is the replay's cost: per function, measured with
-# -wp-prover qed (docs/controller.md "Proofs"), variable elimination
-# (-wp-let, the default) costs 3-7x more than it saves on the big stages
-# below, whose goals the provers then discharge without it; abs_step's
+# Parts: Frama-C runs that `make -j2` puts on both cores. WP's simplifier
+# (Qed) is single-threaded per run: per function, measured with -wp-prover
+# qed (docs/controller.md "Proofs"), variable elimination (-wp-let, the
+# default) costs 3-7x more than it saves on the big decision stages, whose
+# goals the provers then discharge without it ("stages"); abs_step's
 # composition and measure_speeds' loops need it, and store_state's ring
-# invariant (one slot written at a variable index) is not proved without it. "stages" names the
-# functions, "rest" is its complement (-wp-skip-fct), so every function is in
-# exactly one part; "lemmas" proves the lemmas, which a function selection
-# leaves out.
-PROOF_controller_PARTS := stages rest lemmas
+# invariant (one slot written at a variable index) is not proved without it.
+# "state" takes the four functions that cost most to replay after the stages
+# (store_state 28 s, abs_step 18 s, measure_speeds 13 s, nose_monitor 11 s
+# of a 152 s replay of the other functions), "rest" is the complement of
+# both lists (-wp-skip-fct): every function is in exactly one part. Moving a
+# function between parts with the same settings leaves its goals, hence its
+# cache entries, unchanged. "lemmas" proves the lemmas, which a function
+# selection leaves out.
+PROOF_controller_PARTS := stages state rest lemmas
 PROOF_controller_NOLET := decide_command decide_mode validate_inputs decide_recovery
-PROOF_controller_NOLET_LIST := $(call comma_list,$(PROOF_controller_NOLET))
-PROOF_controller_stages_FLAGS := -wp-fct $(PROOF_controller_NOLET_LIST) -wp-no-let
-PROOF_controller_rest_FLAGS   := -wp-skip-fct $(PROOF_controller_NOLET_LIST)
+PROOF_controller_STATE := store_state abs_step measure_speeds nose_monitor
+PROOF_controller_stages_FLAGS := -wp-fct $(call comma_list,$(PROOF_controller_NOLET)) -wp-no-let
+PROOF_controller_state_FLAGS  := -wp-fct $(call comma_list,$(PROOF_controller_STATE))
+PROOF_controller_rest_FLAGS   := -wp-skip-fct $(call comma_list,$(PROOF_controller_NOLET) $(PROOF_controller_STATE))
 # a function selection (-wp-fct or -wp-skip-fct) leaves the lemmas out
 PROOF_controller_lemmas_FLAGS := -wp-prop=@lemma
 
@@ -58,16 +81,17 @@ PROOF_SPLIT_MODULES     += controller
 
 # A module split into parts (PROOF_SPLIT_MODULES) defines PROOF_<m>_PARTS,
 # PROOF_<m>_<part>_FLAGS, PROOF_<m>_FLAGS / _SRCS / _COMMON, its gate
-# PROOF_<m>_GATE (+ _GATE_ARGS) and optionally PROOF_<m>_ENV (environment of
+# PROOF_<m>_GATE (+ _GATE_ARGS), PROOF_<m>_update_SCHED / _offline_SCHED
+# (-wp-prover and -wp-par of each cache mode) and optionally PROOF_<m>_ENV (environment of
 # the Frama-C runs); proof_split_rules then makes its targets.
 
 # $(1) module, $(2) part, $(3) cache mode (update | offline): one Frama-C
-# run; its exit code is kept for the merge (proof_merge), which gates.
+# run, scheduled by PROOF_<m>_<mode>_SCHED; its exit code is kept for the merge (proof_merge), which gates.
 define proof_part_run
 	@mkdir -p $(PROOF_REPORTS) $(PROOF_CACHE)/$(1)
 	@rm -f $(PROOF_REPORTS)/$(1).$(2).json
-	@$(PROOF_$(1)_ENV) $(FRAMAC) $(PROOF_$(1)_FLAGS) $(PROOF_$(1)_$(2)_FLAGS) $(PROOF_$(1)_SRCS) \
-	  $(PROOF_$(1)_COMMON) -wp-cache $(3) -wp-cache-dir $(PROOF_CACHE)/$(1) \
+	@$(PROOF_$(1)_ENV) $(FRAMAC) $(WP_LOAD) $(PROOF_$(1)_FLAGS) $(PROOF_$(1)_$(2)_FLAGS) $(PROOF_$(1)_SRCS) \
+	  $(PROOF_$(1)_COMMON) $(PROOF_$(1)_$(3)_SCHED) -wp-cache $(3) -wp-cache-dir $(PROOF_CACHE)/$(1) \
 	  -wp-report-json $(PROOF_REPORTS)/$(1).$(2).json \
 	  > $(PROOF_REPORTS)/$(1).$(2).$(3).log 2>&1; echo $$? > $(PROOF_REPORTS)/$(1).$(2).$(3).rc
 endef
@@ -91,9 +115,9 @@ proof-$(1)-start:
 	@mkdir -p $(PROOF_REPORTS) && date +%s > $(PROOF_REPORTS)/$(1).update.start
 proof-replay-$(1)-start:
 	@mkdir -p $(PROOF_REPORTS) && date +%s > $(PROOF_REPORTS)/$(1).offline.start
-$(addprefix proof-$(1)-,$(PROOF_$(1)_PARTS)): proof-$(1)-%: proof-$(1)-start
+$(addprefix proof-$(1)-,$(PROOF_$(1)_PARTS)): proof-$(1)-%: proof-$(1)-start $(WP_POLL_CMXS)
 	$$(call proof_part_run,$(1),$$*,update)
-$(addprefix proof-replay-$(1)-,$(PROOF_$(1)_PARTS)): proof-replay-$(1)-%: proof-replay-$(1)-start
+$(addprefix proof-replay-$(1)-,$(PROOF_$(1)_PARTS)): proof-replay-$(1)-%: proof-replay-$(1)-start $(WP_POLL_CMXS)
 	$$(call proof_part_run,$(1),$$*,offline)
 proof-$(1): $(addprefix proof-$(1)-,$(PROOF_$(1)_PARTS))
 	$$(call proof_merge,$(1),update)

@@ -12,12 +12,14 @@ z3=$(z3 --version 2>/dev/null | first | sed 's/.*version \([0-9.]*\).*/\1/')
 cvc4=$(cvc4 --version 2>/dev/null | first | sed 's/.*version \([0-9.]*\).*/\1/')
 cvc5=$(cvc5 --version 2>/dev/null | first | sed 's/.*version \([0-9.]*\).*/\1/')
 gappa=$(gappa --version 2>&1 | first | sed 's/Gappa \([0-9.]*\).*/\1/')
+ocaml=$(ocamlopt -version 2>/dev/null | first)
 rows="frama-c $PIN_FRAMAC $framac
 why3 $PIN_WHY3 $why3
 z3 $PIN_Z3 $z3
 cvc4 $PIN_CVC4 $cvc4
 cvc5 $PIN_CVC5 $cvc5
-gappa $PIN_GAPPA $gappa"
+gappa $PIN_GAPPA $gappa
+ocaml $PIN_OCAML $ocaml"
 printf '%-8s %-10s %-10s %s\n' tool pinned installed match
 echo "$rows" | while read -r t p i; do
     case "$i" in "$p"*) m=yes ;; *) m=NO ;; esac
