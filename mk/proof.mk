@@ -11,7 +11,6 @@
 # Adding a module (plant, eva...): define PROOF_<m>_SRCS and PROOF_<m>_FLAGS
 # and add <m> to PROOF_MODULES (from another fragment, e.g. mk/proof-plant.mk).
 
-FRAMAC        ?= frama-c
 PROOF_DIR     := proofs
 PROOF_REPORTS := reports/proofs
 PROOF_CACHE   := $(PROOF_DIR)/cache
@@ -36,16 +35,6 @@ WP_PROVERS    ?= z3,cvc4,cvc5
 WP_PAR        ?= 2
 PROOF_controller_update_SCHED  := -wp-prover $(WP_PROVERS) -wp-par $(WP_PAR)
 PROOF_controller_offline_SCHED := -wp-prover cvc4,z3,cvc5 -wp-par 1
-
-# Every WP run loads proofs/plugins/task_poll.ml: Frama-C's scheduler polls
-# every 1 ms instead of sleeping 50 ms per round (why: the file's comment).
-WP_POLL_CMXS  := $(BUILD)/proofs/task_poll.cmxs
-WP_LOAD       := -load-module $(CURDIR)/$(WP_POLL_CMXS)
-FRAMAC_LIBDIR  = $(shell $(FRAMAC) -print-lib-path)
-$(WP_POLL_CMXS): proofs/plugins/task_poll.ml | $(BUILD)/.bootstrapped
-	@mkdir -p $(dir $@)
-	@cp $< $(dir $@)
-	@cd $(dir $@) && ocamlopt -shared -w +a-70 -warn-error +a -I $(FRAMAC_LIBDIR) -o $(notdir $@) $(notdir $<)
 
 PROOF_MODULES += controller
 # Every function of the unit is in the gate: the laws (abs_law.c), init
