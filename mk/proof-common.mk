@@ -5,6 +5,13 @@
 
 FRAMAC        ?= frama-c
 
+# Prover time limit of the WP modules (plant-ieee keeps its own 5 s).
+# Timeout 20 s: the slowest goals take cvc4 5-7 s of CPU on a quiet machine
+# (store_state's invariant posts) and timed out at 10 s in a from-scratch
+# `make -j2 proof`, both cores busy with four provers. A cache entry holds
+# the verdict, not the limit: a proof found within 10 s replays at 20 s.
+WP_TIMEOUT    ?= 20
+
 # Every WP run loads proofs/plugins/task_poll.ml: Frama-C's scheduler polls
 # every 1 ms instead of sleeping 50 ms per round (why: the file's comment).
 WP_POLL_CMXS  := $(BUILD)/proofs/task_poll.cmxs

@@ -58,7 +58,7 @@ PROOF_plant-real_SRCS  := $(PLANT_PROOF_SRCS)
 # stages); true only when doubles are reals, so read by this module alone.
 PLANT_REAL_CPP   := -cpp-extra-args="-Isrc/plant -DPLANT_PROOF_REAL"
 PROOF_plant-real_FLAGS := $(PLANT_REAL_CPP) $(PLANT_WP_BASE) -wp-rte -wp-smoke-tests \
-                          -wp-model typed+real -wp-timeout 10
+                          -wp-model typed+real -wp-timeout $(WP_TIMEOUT)
 # cvc5 proves 646 of its goals, cvc4 11 (and both run every smoke test)
 PROOF_plant-real_update_SCHED  := -wp-prover cvc5,cvc4 -wp-par 2
 PROOF_plant-real_offline_SCHED := -wp-prover cvc5,cvc4 -wp-par 1

@@ -17,7 +17,6 @@ PROOF_CACHE   := $(PROOF_DIR)/cache
 export WHY3CONFIG := $(CURDIR)/$(PROOF_DIR)/why3.conf
 
 # Fixed settings: the same for update and replay so cache keys match.
-WP_TIMEOUT    ?= 10
 WP_COMMON     := -wp -wp-rte -warn-signed-overflow -warn-signed-downcast \
                  -warn-unsigned-overflow -warn-unsigned-downcast \
                  -wp-smoke-tests -wp-timeout $(WP_TIMEOUT) -wp-no-dynamic
