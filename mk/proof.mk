@@ -23,7 +23,7 @@ WP_COMMON     := -wp -wp-rte -warn-signed-overflow -warn-signed-downcast \
 
 # Scheduling: which provers in which order, how many at a time. A cache key
 # is one prover's task, whatever the order or -wp-par, so update and replay
-# may schedule differently (measured in docs/proofs.md "Replay time"):
+# may schedule differently (measured in docs/proofs.md "Replay time and proof time"):
 # - update: two provers at a time, WP then races z3 against cvc4 on a goal
 #   (one at a time tries z3 first, and z3 needs 4-8 s on goals cvc4 proves
 #   in 0.1 s);
