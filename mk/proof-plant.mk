@@ -51,6 +51,14 @@ PLANT_IEEE_FCTS := clampd slip_of shape_pos mu_shape mu_shape_slope \
                    mu_of_slip mu_peak_slip mu_max_at brake_stack_force brake_play brake_torque \
                    ranges_ok finite_d is_flag valve_spool_target piston_spring_force rpcs_clamp
 PROOF_plant-ieee_FLAGS += -wp-fct $(call comma_list,$(PLANT_IEEE_FCTS))
+# One part ("all"): the module runs through mk/proof.mk's part rules like the
+# split modules; its provers and -wp-par are in its flags (Gappa's cache
+# keys depend on scheduling: the same -wp-par 1 for update and replay).
+PROOF_plant-ieee_PARTS      := all
+PROOF_plant-ieee_ENV        := WHY3CONFIG=$(PLANT_WHY3CONFIG)
+PROOF_plant-ieee_GATE       := tools/proof_report_module
+PROOF_plant-ieee_GATE_ARGS  := "$(PROOF_plant-ieee_MODEL)"
+PROOF_SPLIT_MODULES         += plant-ieee
 
 PROOF_plant-real_SRCS  := $(PLANT_PROOF_SRCS)
 # PLANT_PROOF_REAL: the real-valued models of friction_real.h / strut_real.h
@@ -81,29 +89,12 @@ PROOF_plant-real_GATE        := tools/proof_report_module
 PROOF_plant-real_GATE_ARGS   := "$(PROOF_plant-real_MODEL)"
 PROOF_SPLIT_MODULES          += plant-real
 
-# $(1) module, $(2) cache mode (update | offline)
-define plant_proof_run
-	@mkdir -p $(PROOF_REPORTS) $(PROOF_CACHE)/$(1)
-	@rm -f $(PROOF_REPORTS)/$(1).json
-	@start=$$(date +%s); \
-	WHY3CONFIG=$(PLANT_WHY3CONFIG) $(FRAMAC) $(WP_LOAD) $(PROOF_$(1)_FLAGS) $(PROOF_$(1)_SRCS) \
-	  -wp-cache $(2) -wp-cache-dir $(PROOF_CACHE)/$(1) \
-	  -wp-report-json $(PROOF_REPORTS)/$(1).json \
-	  > $(PROOF_REPORTS)/$(1).$(2).log 2>&1; rc=$$?; \
-	end=$$(date +%s); \
-	tools/proof_report_module $(1) $(PROOF_REPORTS) $$((end - start)) $(2) $$rc "$(PROOF_$(1)_MODEL)"
-endef
 
 .PHONY: proof-plant proof-replay-plant proof-plant-ieee proof-plant-real proof-replay-plant-ieee \
         proof-replay-plant-real proof-eva proof-replay-eva proof-report proof-versions
 
 proof-plant: proof-plant-ieee proof-plant-real
 proof-replay-plant: proof-replay-plant-ieee proof-replay-plant-real
-
-proof-plant-ieee: $(WP_POLL_CMXS)
-	$(call plant_proof_run,plant-ieee,update)
-proof-replay-plant-ieee: $(WP_POLL_CMXS)
-	$(call plant_proof_run,plant-ieee,offline)
 
 # Eva's result is cached by the hash of its inputs (proofs/eva/eva-run).
 proof-eva:
