@@ -81,15 +81,18 @@ define proof_part_run
 	@$(PROOF_$(1)_ENV) $(FRAMAC) $(WP_LOAD) $(PROOF_$(1)_FLAGS) $(PROOF_$(1)_$(2)_FLAGS) $(PROOF_$(1)_SRCS) \
 	  $(PROOF_$(1)_COMMON) $(PROOF_$(1)_$(3)_SCHED) -wp-cache $(3) -wp-cache-dir $(PROOF_CACHE)/$(1) \
 	  -wp-report-json $(PROOF_REPORTS)/$(1).$(2).json \
-	  > $(PROOF_REPORTS)/$(1).$(2).$(3).log 2>&1; echo $$? > $(PROOF_REPORTS)/$(1).$(2).$(3).rc
+	  > $(PROOF_REPORTS)/$(1).$(2).$(3).log 2>&1; echo $$? > $(PROOF_REPORTS)/$(1).$(2).$(3).rc; \
+	  date +%s > $(PROOF_REPORTS)/$(1).$(2).$(3).end
 endef
 
 # $(1) module, $(2) cache mode: the parts' reports merged into the module's
 # (tools/wp_merge_parts.py), then its gate (per-goal tables, summary line).
-# The time is the module's wall time: from the first part's start (stamp).
+# The time is the module's wall time: from the first part's start (stamp) to
+# the last part's end (not to the merge, which may wait for a make job slot).
 define proof_merge
 	@tools/wp_merge_parts.py $(1) $(PROOF_REPORTS) $(2) $(PROOF_$(1)_PARTS)
-	@start=$$(cat $(PROOF_REPORTS)/$(1).$(2).start); end=$$(date +%s); \
+	@start=$$(cat $(PROOF_REPORTS)/$(1).$(2).start); \
+	end=$$(cat $(foreach p,$(PROOF_$(1)_PARTS),$(PROOF_REPORTS)/$(1).$(p).$(2).end) | sort -n | tail -1); \
 	$(PROOF_$(1)_GATE) $(1) $(PROOF_REPORTS) $$((end - start)) $(2) \
 	  $$(cat $(PROOF_REPORTS)/$(1).$(2).rc) $(PROOF_$(1)_GATE_ARGS)
 endef
