@@ -13,16 +13,21 @@
       1000 <= io->pressure_full_scale_kpa && 1000 <= io->supply_kpa &&
       io->pressure_full_scale_kpa <= 4 * io->supply_kpa;
 
-    // SR-11: the ranges documented in abs_params.h
-    predicate abs_thresholds_ok(abs_params_t *p) =
-      4 <= p->window_periods <= ABS_WINDOW_MAX &&
+    // SR-11: the speed group of the ranges (ABS_PARAM_SPEED), which
+    // speed_params_ok checks on its own
+    predicate abs_speed_params_ok(abs_params_t *p) =
       50000 <= p->sensor_max_mmps <= 250000 &&
       1000 <= p->ref_decel_limit_mmps2 <= 30000 &&
       1000 <= p->nose_dead_ms <= 10000 &&
       1000 <= p->ref_fault_decel_mmps2 <= p->ref_decel_limit_mmps2 &&
       p->low_speed_mmps <= 30000 &&
       1000 <= p->spinup_speed_mmps <= 60000 &&
-      1000 <= p->lock_min_speed_mmps <= 60000 &&
+      1000 <= p->lock_min_speed_mmps <= 60000;
+
+    // SR-11: the ranges documented in abs_params.h
+    predicate abs_thresholds_ok(abs_params_t *p) =
+      4 <= p->window_periods <= ABS_WINDOW_MAX &&
+      abs_speed_params_ok(p) &&
       512 <= p->spinup_ratio_q10 <= 1024 && p->spinup_timeout_ms <= 10000 &&
       102 <= p->lock_enter_ratio_q10 <= 922 &&
       p->lock_enter_ratio_q10 <= p->lock_exit_ratio_q10 <= 1024 &&
@@ -35,17 +40,6 @@
       p->reapply_rate_kpa_per_s <= p->apply_rate_kpa_per_s <= 10000000;
 
     predicate abs_params_ok(abs_params_t *p) = abs_io_ok(&p->io) && abs_thresholds_ok(p);
-
-    // SR-11: the speed group of abs_thresholds_ok (ABS_PARAM_SPEED), which
-    // speed_params_ok checks on its own
-    predicate abs_speed_params_ok(abs_params_t *p) =
-      50000 <= p->sensor_max_mmps <= 250000 &&
-      1000 <= p->ref_decel_limit_mmps2 <= 30000 &&
-      1000 <= p->nose_dead_ms <= 10000 &&
-      1000 <= p->ref_fault_decel_mmps2 <= p->ref_decel_limit_mmps2 &&
-      p->low_speed_mmps <= 30000 &&
-      1000 <= p->spinup_speed_mmps <= 60000 &&
-      1000 <= p->lock_min_speed_mmps <= 60000;
 
     // sensor scaling derived at init: the 32-bit step arithmetic stays in range
     predicate abs_scaling_vals(integer window, integer wmax, integer nmax, integer wsum,
