@@ -12,6 +12,86 @@
 
 /*@ logic integer abs_pedal_dac(integer c) = (c * 4095 + 511) / 1023; */
 
+/* The unit's functions, stated once: every stage's contract says that its
+ * result IS one of these (both directions), so that a changed comparison,
+ * constant or argument in the code leaves a goal unproved. They read like
+ * the paper's situation table (docs/controller.md). */
+/*@ // SR-07: a hysteresis flag is set at value >= enter, cleared at value < exit, else kept
+    logic integer abs_hyst(integer flag, integer value, integer enter, integer exit) =
+      value >= enter ? 1 : (value < exit ? 0 : flag);
+
+    // SR-05: the locked-wheel flag, with its own band on wheel / reference
+    logic integer abs_lock(integer flag, integer ref, integer wheel, integer min,
+                           integer enter_q10, integer exit_q10) =
+      ref < min ? 0 :
+      (wheel * 1024 < enter_q10 * ref ? 1 : (wheel * 1024 >= exit_q10 * ref ? 0 : flag));
+
+    // SR-04: the spin-up latch (cleared airborne, set once up to speed or timed out)
+    logic integer abs_spinup(integer wow, integer spun_up, integer since, integer timeout,
+                             integer wheel, integer ref, integer speed, integer ratio_q10) =
+      wow == 0 ? 0 :
+      (spun_up != 0 || since >= timeout || (wheel >= speed && wheel * 1024 >= ratio_q10 * ref)
+         ? 1 : 0);
+
+    // reference speed: max(wheel, last - ramp, nose if usable)
+    logic integer abs_ref(integer last, integer ramp, integer wheel, integer nose,
+                          integer nose_ok) =
+      \let base = (last - ramp > wheel ? last - ramp : wheel);
+      (nose_ok != 0 && nose > base ? nose : base);
+
+    // SR-06: release towards floor at rate, at least one whole count lower (0 stays 0)
+    logic integer abs_release(integer cmd_q8, integer rate_q8, integer floor_dac) =
+      cmd_q8 / 256 == 0 ? 0 :
+      \let next = (cmd_q8 > rate_q8 ? cmd_q8 - rate_q8 : 0);
+      \let fl = (next < floor_dac * 256 ? floor_dac * 256 : next);
+      (fl > (cmd_q8 / 256 - 1) * 256 ? (cmd_q8 / 256 - 1) * 256 : fl);
+
+    // SR-08: apply towards target at rate; at or above the target the command is kept
+    logic integer abs_apply(integer cmd_q8, integer rate_q8, integer target_dac) =
+      cmd_q8 >= target_dac * 256 ? cmd_q8 :
+      (rate_q8 >= target_dac * 256 - cmd_q8 ? target_dac * 256 : cmd_q8 + rate_q8);
+
+    // ratio_q10 x dac / 1024 rounded down (6E and 9E targets)
+    logic integer abs_scale(integer dac, integer ratio_q10) = (ratio_q10 * dac) / 1024;
+
+    // the measured onset pressure in DAC counts, never above the command
+    logic integer abs_onset(integer cmd_dac, integer press_valid, integer adc, integer scale_q12) =
+      press_valid == 0 ? cmd_dac :
+      ((adc * scale_q12) / 4096 < cmd_dac ? (adc * scale_q12) / 4096 : cmd_dac);
+
+    // SR-10, SR-14: the nose speed is usable (count in range, sensor not declared failed)
+    logic integer abs_nose_usable(integer nose_valid, integer nose_dead) =
+      nose_valid == 1 && nose_dead == 0 ? 1 : 0;
+
+    // SR-15: a wheel reading no wheel can produce with the unit in charge:
+    // locked (below enter x reference) or faster than over x the turning nose wheel
+    logic integer abs_wheel_implausible(integer wow, integer armed, integer wheel_valid,
+                                        integer nose_ok, integer ref, integer wheel, integer nose,
+                                        integer low, integer enter_q10, integer over_q10) =
+      wow == 1 && armed == 1 && wheel_valid == 1 && ref >= low &&
+      (wheel * 1024 < enter_q10 * ref ||
+       (nose_ok == 1 && nose >= low && wheel * 1024 > over_q10 * nose)) ? 1 : 0;
+
+    // SR-09: the situation (1E..10E) of the decided flags, in priority order
+    logic integer abs_situation(integer wow, integer spun_up, integer passthrough, integer lock,
+                                integer skid, integer skid_prev, integer decel_flag,
+                                integer above_init, integer holding, integer reapplying) =
+      wow == 0 ? 1 : spun_up == 0 ? 2 : passthrough != 0 ? 10 : lock != 0 ? 3 :
+      skid != 0 ? (skid_prev == 0 ? (decel_flag != 0 ? 4 : 5) : (above_init != 0 ? 6 : 7)) :
+      holding != 0 ? 8 : reapplying != 0 ? 9 : 10;
+
+    // the command law of each situation before the demand clamp
+    logic integer abs_law(integer sit, integer cmd_q8, integer passthrough, integer demand,
+                          integer init_dac, integer reapply_dac, integer drop_q8,
+                          integer release_q8, integer reapply_q8, integer apply_q8) =
+      sit <= 3 ? 0 :
+      sit <= 6 ? abs_release(cmd_q8, drop_q8, init_dac) :
+      sit == 7 ? abs_release(cmd_q8, release_q8, 0) :
+      sit == 8 ? cmd_q8 :
+      sit == 9 ? abs_apply(cmd_q8, reapply_q8, reapply_dac) :
+      passthrough != 0 ? demand * 256 : abs_apply(cmd_q8, apply_q8, demand);
+*/
+
 /* Monotonicity of * and / over the naturals: the provers need them as
  * lemmas to carry the scaling bounds of abs_state_ok through the
  * windowed sums and the derived constants (each lemma is a proof goal). */

@@ -20,9 +20,10 @@
       1000 <= p->ref_decel_limit_mmps2 <= 30000 &&
       1000 <= p->nose_dead_ms <= 10000 &&
       1000 <= p->ref_fault_decel_mmps2 <= p->ref_decel_limit_mmps2 &&
+      500 <= p->wheel_dead_ms <= 10000 &&
       p->low_speed_mmps <= 30000 &&
       1000 <= p->spinup_speed_mmps <= 60000 &&
-      1000 <= p->lock_min_speed_mmps <= 60000;
+      1000 <= p->lock_min_speed_mmps <= p->low_speed_mmps;
 
     // SR-11: the ranges documented in abs_params.h
     predicate abs_thresholds_ok(abs_params_t *p) =
@@ -31,6 +32,7 @@
       512 <= p->spinup_ratio_q10 <= 1024 && p->spinup_timeout_ms <= 10000 &&
       102 <= p->lock_enter_ratio_q10 <= 922 &&
       p->lock_enter_ratio_q10 <= p->lock_exit_ratio_q10 <= 1024 &&
+      1100 <= p->wheel_over_ratio_q10 <= 2048 &&
       2000 <= p->decel_enter_mmps2 <= 200000 && p->decel_exit_mmps2 < p->decel_enter_mmps2 &&
       10 <= p->slip_enter_q10 <= 512 && p->slip_exit_q10 < p->slip_enter_q10 &&
       p->drop_ratio_q10 <= 1023 && p->reapply_ratio_q10 <= 1024 && p->hold_ms <= 1000 &&
@@ -52,6 +54,18 @@
       wsum * wscale < 256 * (ABS_SPEED_MAX + 1) &&
       nsum * nscale < 256 * (ABS_SPEED_MAX + 1) &&
       wsum * dk <= 2147483647;
+
+    // SR-11: one sensor count must be fine against the detector thresholds it
+    // feeds. The window difference of two pulse sums, each quantized to one
+    // count, swings by two counts: two counts' deceleration must stay inside
+    // the 4E band (else quantization alone sets and clears the flag); the
+    // lock-entry speed at lock_min_speed and the spin-up speed must each span
+    // at least four counts of the windowed speed (scale_q8 / 256 mm/s each).
+    predicate abs_quant_vals(integer dk, integer wscale, integer nscale, abs_params_t *p) =
+      2 * dk < p->decel_enter_mmps2 - p->decel_exit_mmps2 &&
+      16 * wscale <= p->lock_enter_ratio_q10 * p->lock_min_speed_mmps &&
+      16 * nscale <= p->lock_enter_ratio_q10 * p->lock_min_speed_mmps &&
+      wscale <= 64 * p->spinup_speed_mmps;
 
     // rates, pressure scale and ramp derived at init
     predicate abs_rates_vals(integer ramp, integer press, integer drop, integer release,
@@ -77,6 +91,22 @@
 
     logic integer abs_slip(integer ref, integer wheel) =
       ref > wheel ? ((ref - wheel) * 1024) / ref : 0;
+
+    // SR-16: ring slot of the count of age a (1 = the newest stored count)
+    logic integer abs_ring_idx(integer head, integer a) = (head + ABS_RING_SIZE + 1 - a) % ABS_RING_SIZE;
+
+    // SR-16: sums of the stored wheel / nose counts of ages from .. to - 1
+    // (well-founded: to - from decreases)
+    logic integer abs_wheel_sum{L}(abs_state_t *s, integer from, integer to) =
+      to <= from ? 0 : abs_wheel_sum{L}(s, from, to - 1) + s->wheel_ring[abs_ring_idx(s->head, to - 1)];
+    logic integer abs_nose_sum{L}(abs_state_t *s, integer from, integer to) =
+      to <= from ? 0 : abs_nose_sum{L}(s, from, to - 1) + s->nose_ring[abs_ring_idx(s->head, to - 1)];
+
+    // SR-16: the windowed pulse sums of a period with new counts c: this
+    // window (c and the window - 1 newest stored) and the one before it
+    logic integer abs_wheel_window{L}(abs_state_t *s, integer c) = c + abs_wheel_sum{L}(s, 1, s->window);
+    logic integer abs_nose_window{L}(abs_state_t *s, integer c) = c + abs_nose_sum{L}(s, 1, s->window);
+    logic integer abs_wheel_prev_window{L}(abs_state_t *s) = abs_wheel_sum{L}(s, s->window, 2 * s->window);
 */
 
 /* The state invariant abs_step preserves (SR-09) and its parts, over the
@@ -110,6 +140,11 @@
     (0 <= (s)->wheel_mmps <= ABS_SPEED_MAX && 0 <= (s)->nose_mmps <= ABS_SPEED_MAX &&     \
      0 <= (s)->ref_mmps <= ABS_SPEED_MAX)
 
+/* SR-15: the wheel-sensor monitor's constant and counters */
+#define abs_wheel_ok(s)                                                                   \
+    (1 <= (s)->wheel_dead_periods <= 20000 && (s)->wheel_bad <= (s)->wheel_dead_periods && \
+     (s)->wheel_dead <= 1)
+
 /* SR-14: the nose-sensor monitor's constants and counters */
 #define abs_nose_ok(s)                                                                    \
     (1 <= (s)->ref_fault_ramp_mmps <= (s)->ref_ramp_mmps &&                               \
@@ -124,6 +159,6 @@
      (s)->reapply_target_dac <= ABS_DAC_MAX && (s)->hold_left <= (s)->hold_periods &&     \
      (s)->wow <= 1 && (s)->spun_up <= 1 && (s)->decel_flag <= 1 && (s)->slip_flag <= 1 && \
      (s)->lock_flag <= 1 && (s)->recovering <= 1 && (s)->modulating <= 1 &&               \
-     1 <= (s)->situation <= 10 && abs_nose_ok(s))
+     1 <= (s)->situation <= 10 && abs_nose_ok(s) && abs_wheel_ok(s))
 
 #endif /* SKIDPROOF_ABS_STATE_LOGIC_H */

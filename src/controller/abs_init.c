@@ -12,14 +12,19 @@ static const char *const abs_param_texts[ABS_PARAM_COUNT] = {
     "pressure_full_scale_kpa and supply_kpa 1000..65535 with full scale <= 4 x supply",
     "window_periods must be 4..32",
     "sensor_max 50..250 m/s, ref_decel_limit 1..30 m/s2, ref_fault_decel 1 m/s2..ref_decel_limit, "
-    "nose_dead 1..10 s, low_speed 0..30 m/s, spinup_speed and lock_min_speed 1..60 m/s",
+    "nose_dead 1..10 s, wheel_dead 0.5..10 s, low_speed up to 30 m/s, spinup_speed 1..60 m/s, "
+    "lock_min_speed 1 m/s..low_speed",
     "derived speed scale out of 32-bit range (teeth, radius or period too extreme)",
     "spinup_ratio 0.5..1.0, spinup_timeout 0..10 s",
-    "lock_enter_ratio 0.1..0.9 and lock_exit_ratio between it and 1.0",
+    "lock_enter_ratio 0.1..0.9, lock_exit_ratio between it and 1.0, wheel_over_ratio 1.07..2.0",
     "decel_enter 2..200 m/s2 and decel_exit below it",
     "slip_enter 0.01..0.5 and slip_exit below it",
     "drop_ratio 0..0.999, reapply_ratio 0..1, hold 0..1 s, rates 100 kPa/s..10 GPa/s "
     "with apply >= reapply",
+    "sensor quantization too coarse for the detectors: need 2 x (deceleration of one wheel "
+    "pulse over the window) < decel_enter - decel_exit, and the windowed speed of one pulse "
+    "<= lock_enter_ratio x lock_min_speed / 4 and <= spinup_speed / 4 (raise the control "
+    "period, window_periods or the sensor teeth, or widen the thresholds)",
 };
 
 const char *abs_param_error_text(int code)
@@ -71,9 +76,10 @@ static int speed_params_ok(const abs_params_t *p)
         !in_range_u32(p->ref_decel_limit_mmps2, 1000u, 30000u) ||
         !in_range_u32(p->ref_fault_decel_mmps2, 1000u, p->ref_decel_limit_mmps2) ||
         !in_range_u32(p->nose_dead_ms, 1000u, 10000u) ||
+        !in_range_u32(p->wheel_dead_ms, 500u, 10000u) ||
         p->low_speed_mmps > 30000u ||
         !in_range_u32(p->spinup_speed_mmps, 1000u, 60000u) ||
-        !in_range_u32(p->lock_min_speed_mmps, 1000u, 60000u)) {
+        !in_range_u32(p->lock_min_speed_mmps, 1000u, p->low_speed_mmps)) {
         return 0;
     }
     return 1;
@@ -96,7 +102,8 @@ static int check_thresholds(const abs_params_t *p)
         return ABS_PARAM_SPINUP;
     }
     if (!in_range_u32(p->lock_enter_ratio_q10, 102u, 922u) ||
-        !in_range_u32(p->lock_exit_ratio_q10, p->lock_enter_ratio_q10, 1024u)) {
+        !in_range_u32(p->lock_exit_ratio_q10, p->lock_enter_ratio_q10, 1024u) ||
+        !in_range_u32(p->wheel_over_ratio_q10, 1100u, 2048u)) {
         return ABS_PARAM_LOCK;
     }
     if (!in_range_u32(p->decel_enter_mmps2, 2000u, 200000u) ||
@@ -232,6 +239,26 @@ static int scaling_fits(uint64_t n, uint64_t wmax, uint64_t nmax, uint64_t wscal
     return 1;
 }
 
+/* SR-11: whether one sensor count is fine enough for the detector
+ * thresholds (abs_quant_vals: why these relations). */
+/*@ requires \valid_read(p) && abs_params_ok(p);
+    requires wscale <= TWO_PI_E6 * 2000 * 256 + 1 && nscale <= TWO_PI_E6 * 2000 * 256 + 1;
+    requires dk <= 2147483647;
+    assigns \nothing;
+    ensures 0 <= \result <= 1;
+    ensures \result == 1 <==> abs_quant_vals(dk, wscale, nscale, p);
+*/
+static int quant_fits(const abs_params_t *p, uint64_t wscale, uint64_t nscale, uint64_t dk)
+{
+    const uint64_t lock_speed = (uint64_t)p->lock_enter_ratio_q10 * p->lock_min_speed_mmps;
+    if (2u * dk >= (uint64_t)p->decel_enter_mmps2 - p->decel_exit_mmps2 ||
+        16u * wscale > lock_speed || 16u * nscale > lock_speed ||
+        wscale > 64u * (uint64_t)p->spinup_speed_mmps) {
+        return 0;
+    }
+    return 1;
+}
+
 /* Whole control periods in ms milliseconds (rounded down). */
 /*@ requires ms <= 10000 && 500 <= t_us <= 10000;
     assigns \nothing;
@@ -262,7 +289,9 @@ static uint32_t ramp_per_period(uint32_t decel_mmps2, uint32_t t_us)
 /* Derives every per-period constant of valid parameters into *s: pulse
  * limits, window sums, speed scales, the deceleration constant, the rates,
  * the pressure scale and the period counts. ABS_PARAM_SCALING if the sensor
- * scaling does not fit the step's 32-bit arithmetic.
+ * scaling does not fit the step's 32-bit arithmetic, ABS_PARAM_QUANT if one
+ * sensor count is too coarse for the detector thresholds (SR-11); the
+ * derived constants are then stored all the same, for the error message.
  * Values first, stores last: all of *p is read before the first store into
  * *s, so the proof needs no frame argument between the two structs, and the
  * invariant is shown on the values (abs_scaling_vals, abs_rates_vals). */
@@ -272,8 +301,11 @@ static uint32_t ramp_per_period(uint32_t decel_mmps2, uint32_t t_us)
             s->nose_sum_max, s->wheel_scale_q8, s->nose_scale_q8, s->wheel_decel_k,
             s->ref_ramp_mmps, s->press_scale_q12, s->drop_q8, s->release_q8, s->reapply_q8,
             s->apply_q8, s->spinup_periods, s->hold_periods, s->ref_fault_ramp_mmps,
-            s->nose_dead_periods;
-    ensures \result == ABS_PARAM_OK || \result == ABS_PARAM_SCALING;
+            s->nose_dead_periods, s->wheel_dead_periods;
+    ensures \result == ABS_PARAM_OK || \result == ABS_PARAM_SCALING || \result == ABS_PARAM_QUANT;
+    ensures \result == ABS_PARAM_OK ==>
+              abs_quant_vals(s->wheel_decel_k, s->wheel_scale_q8, s->nose_scale_q8, p);
+    ensures \result == ABS_PARAM_OK ==> 1 <= s->wheel_dead_periods <= 20000;
     ensures \result == ABS_PARAM_OK ==> abs_scaling_ok(s) && abs_rates_ok(s);
     ensures \result == ABS_PARAM_OK ==> 1 <= s->ref_fault_ramp_mmps <= s->ref_ramp_mmps &&
               1 <= s->nose_dead_periods <= 20000;
@@ -311,8 +343,9 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
     /* SR-14: the slower ramp rounds to at most the normal one (same period) */
     const uint32_t fault_ramp = ramp_per_period(p->ref_fault_decel_mmps2, p->io.period_us);
     const uint32_t nose_dead = periods_of_ms(p->nose_dead_ms, p->io.period_us);
+    const uint32_t wheel_dead = periods_of_ms(p->wheel_dead_ms, p->io.period_us);
     //@ assert fault_ramp <= ramp;
-    //@ assert nose_dead >= 1;
+    //@ assert nose_dead >= 1 && wheel_dead >= 1;
     //@ assert abs_rates_vals(ramp, press, drop, release, reapply, apply);
     s->window = (uint16_t)n;
     s->wheel_max_pulses = (uint16_t)wmax;
@@ -332,6 +365,7 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
     s->hold_periods = (uint16_t)hold;
     s->ref_fault_ramp_mmps = fault_ramp;
     s->nose_dead_periods = (uint16_t)nose_dead;
+    s->wheel_dead_periods = (uint16_t)wheel_dead;
     /*@ assert stored_scaling: s->window == n && s->wheel_max_pulses == wmax &&
                s->nose_max_pulses == nmax && s->wheel_sum_max == wsum &&
                s->nose_sum_max == nsum && s->wheel_scale_q8 == wscale &&
@@ -339,7 +373,13 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
     /*@ assert stored_rates: s->ref_ramp_mmps == ramp && s->press_scale_q12 == press &&
                s->drop_q8 == drop && s->release_q8 == release && s->reapply_q8 == reapply &&
                s->apply_q8 == apply; */
-    //@ assert stored_nose: s->ref_fault_ramp_mmps == fault_ramp && s->nose_dead_periods == nose_dead;
+    /*@ assert stored_nose: s->ref_fault_ramp_mmps == fault_ramp &&
+               s->nose_dead_periods == nose_dead && s->wheel_dead_periods == wheel_dead; */
+    /* checked after the stores so that a refused set still shows the
+     * derived steps it was refused for (the host names them in its message) */
+    if (quant_fits(p, wscale, nscale, dk) == 0) {
+        return ABS_PARAM_QUANT;
+    }
     return ABS_PARAM_OK;
 }
 
@@ -349,7 +389,8 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
             s->head, s->last_wheel_pulses, s->wheel_mmps, s->nose_mmps, s->ref_mmps,
             s->decel_mmps2, s->cmd_q8, s->onset_dac, s->reapply_target_dac, s->hold_left,
             s->since_wow, s->wow, s->spun_up, s->decel_flag, s->slip_flag, s->lock_flag,
-            s->recovering, s->modulating, s->situation, s->nose_quiet, s->nose_dead;
+            s->recovering, s->modulating, s->situation, s->nose_quiet, s->nose_dead,
+            s->wheel_bad, s->wheel_dead;
     ensures \forall integer j; 0 <= j < ABS_RING_SIZE ==> s->wheel_ring[j] == 0 && s->nose_ring[j] == 0;
     ensures s->head == 0 && s->last_wheel_pulses == 0;
     ensures s->wheel_mmps == 0 && s->nose_mmps == 0 && s->ref_mmps == 0 && s->decel_mmps2 == 0;
@@ -357,7 +398,7 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
     ensures s->hold_left == 0 && s->since_wow == 0 && s->wow == 0 && s->spun_up == 0;
     ensures s->decel_flag == 0 && s->slip_flag == 0 && s->lock_flag == 0;
     ensures s->recovering == 0 && s->modulating == 0 && s->situation == ABS_SIT_AIRBORNE;
-    ensures s->nose_quiet == 0 && s->nose_dead == 0;
+    ensures s->nose_quiet == 0 && s->nose_dead == 0 && s->wheel_bad == 0 && s->wheel_dead == 0;
 */
 static void reset_dynamic(abs_state_t *s)
 {
@@ -391,6 +432,8 @@ static void reset_dynamic(abs_state_t *s)
     s->situation = ABS_SIT_AIRBORNE;
     s->nose_quiet = 0u;
     s->nose_dead = 0u;
+    s->wheel_bad = 0u;
+    s->wheel_dead = 0u;
 }
 
 /* SR-11: "invalid parameters are refused at init". */
@@ -415,8 +458,9 @@ int abs_init(abs_state_t *s, const abs_params_t *p)
     if (rc != ABS_PARAM_OK) {
         return rc;
     }
-    if (derive_constants(s, p) != ABS_PARAM_OK) {
-        return ABS_PARAM_SCALING;
+    const int drc = derive_constants(s, p);
+    if (drc != ABS_PARAM_OK) {
+        return drc;
     }
     reset_dynamic(s);
     s->initialized = 1u;

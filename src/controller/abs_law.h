@@ -52,6 +52,7 @@ int32_t abs_slip_q10(int32_t ref_mmps, int32_t wheel_mmps);
 /*@ requires flag <= 1 && exit <= enter;
     assigns \nothing;
     ensures \result <= 1;
+    ensures SR_07_hysteresis: \result == abs_hyst(flag, value, enter, exit);
     behavior set:
       assumes value >= enter;
       ensures SR_07_set_only_above_enter: \result == 1;
@@ -71,6 +72,7 @@ uint8_t abs_hysteresis(uint8_t flag, int32_t value, int32_t enter, int32_t exit)
     requires 0 <= ref_mmps <= ABS_SPEED_MAX && 0 <= wheel_mmps <= ABS_SPEED_MAX;
     assigns \nothing;
     ensures \result <= 1;
+    ensures SR_05_lock_flag: \result == abs_lock(flag, ref_mmps, wheel_mmps, min_mmps, enter_q10, exit_q10);
     behavior slow:
       assumes ref_mmps < min_mmps;
       ensures \result == 0;
@@ -96,6 +98,8 @@ uint8_t abs_lock_flag(uint8_t flag, int32_t ref_mmps, int32_t wheel_mmps,
     requires holding <= 1 && reapplying <= 1;
     assigns \nothing;
     ensures SR_09_one_situation: 1 <= \result <= 10;
+    ensures SR_09_situation: \result == abs_situation(wow, spun_up, passthrough, lock, skid, skid_prev,
+                                                       decel_flag, above_init, holding, reapplying);
     behavior s1E: assumes wow == 0;
       ensures SR_03_airborne: \result == ABS_SIT_AIRBORNE;
     behavior s2E: assumes wow == 1 && spun_up == 0;
@@ -137,6 +141,7 @@ uint8_t abs_classify(uint8_t wow, uint8_t spun_up, uint8_t passthrough, uint8_t 
 /*@ requires cmd_q8 <= ABS_CMD_Q8_MAX && rate_q8 <= ABS_CMD_Q8_MAX;
     assigns \nothing;
     ensures \result <= cmd_q8;
+    ensures SR_06_release: \result == abs_release(cmd_q8, rate_q8, floor_dac);
     ensures SR_06_strictly_lower: (cmd_q8 / 256) > 0 ==> (\result / 256) < (cmd_q8 / 256);
     ensures (cmd_q8 / 256) == 0 ==> \result == 0;
 */
@@ -148,6 +153,7 @@ uint32_t abs_release_q8(uint32_t cmd_q8, uint32_t rate_q8, uint16_t floor_dac);
     requires target_dac <= ABS_DAC_MAX;
     assigns \nothing;
     ensures \result <= ABS_CMD_Q8_MAX;
+    ensures SR_08_apply: \result == abs_apply(cmd_q8, rate_q8, target_dac);
     behavior at_target:
       assumes cmd_q8 >= target_dac * 256;
       ensures \result == cmd_q8;

@@ -14,13 +14,15 @@ void abs_params_default(abs_params_t *p, const abs_io_config_t *io)
     p->ref_decel_limit_mmps2 = 8000u;
     p->nose_dead_ms = 5000u;
     p->ref_fault_decel_mmps2 = 4000u;
+    p->wheel_dead_ms = 2000u;
+    p->wheel_over_ratio_q10 = 1280u;
     p->low_speed_mmps = 5000u;
     p->spinup_speed_mmps = 15000u;
     p->spinup_ratio_q10 = 819u;
     p->spinup_timeout_ms = 3000u;
     p->lock_enter_ratio_q10 = 307u;
     p->lock_exit_ratio_q10 = 717u;
-    p->lock_min_speed_mmps = 6000u;
+    p->lock_min_speed_mmps = 5000u;
     p->decel_enter_mmps2 = 40000u;
     p->decel_exit_mmps2 = 15000u;
     p->slip_enter_q10 = 154u;

@@ -9,7 +9,7 @@
  *   kpa_per_s  pressure rate in kPa/s (Q0)
  *   ms     time in milliseconds, rounded down to whole control periods
  * Each field gives its default and the range abs_init accepts (the ACSL
- * predicate abs_params_valid in spec/abs_logic.h states the same ranges).
+ * predicate abs_params_ok in spec/abs_state_logic.h states the same ranges).
  * Host code converts SI scenario values into these fields (src/sim/abs_config.c).
  */
 #ifndef SKIDPROOF_ABS_PARAMS_H
@@ -42,16 +42,28 @@ typedef struct abs_params {
                                        nose speed to follow: closer to the real deceleration than
                                        ref_decel_limit, so that a slowly deepening skid still
                                        shows as slip); 1000..ref_decel_limit, default 4000 */
+    uint16_t wheel_dead_ms;         /* SR-15: the wheel sensor is declared failed (latched WHEEL
+                                       fault, manual braking) after reading implausibly for this
+                                       long on the ground: locked (below lock_enter_ratio x the
+                                       reference at lock_min_speed or faster) or faster than the
+                                       nose wheel by wheel_over_ratio. Longer than any physical
+                                       skid a released wheel recovers from (longest measured:
+                                       0.7 s on the hydroplaning patch); 500..10000, default 2000 */
+    uint16_t wheel_over_ratio_q10;  /* SR-15: a wheel reading faster than ratio x the nose speed
+                                       is implausible (a free wheel cannot outrun the aircraft);
+                                       1100..2048, default 1280 (1.25) */
 
     /* --- prohibition situations 1E-3E and low speed --- */
-    uint32_t low_speed_mmps;       /* below: pedal passes through unmodulated; 0..30000, default 5000 */
+    uint32_t low_speed_mmps;       /* below: pedal passes through unmodulated; lock_min_speed..30000,
+                                      default 5000 (no speed band where the unit modulates without
+                                      lock detection) */
     uint32_t spinup_speed_mmps;    /* wheel speed that counts as spun up; 1000..60000, default 15000 */
     uint16_t spinup_ratio_q10;     /* ... or wheel >= ratio * reference; 512..1024, default 819 (0.8) */
     uint16_t spinup_timeout_ms;    /* spin-up assumed this long after weight on wheels;
                                       0..10000, default 3000 */
     uint16_t lock_enter_ratio_q10; /* 3E entry: wheel < ratio * ref; 102..922, default 307 (0.3) */
     uint16_t lock_exit_ratio_q10;  /* 3E exit: wheel >= ratio * ref; enter..1024, default 717 (0.7) */
-    uint32_t lock_min_speed_mmps;  /* 3E only while ref >= this; 1000..60000, default 6000 (start: 15000) */
+    uint32_t lock_min_speed_mmps;  /* 3E only while ref >= this; 1000..low_speed, default 5000 (start: 15000) */
 
     /* --- skid detection 4E (deceleration) and 5E (slip), hysteresis bands --- */
     uint32_t decel_enter_mmps2; /* 4E flag set at wheel-surface decel >= this; 2000..200000, default 40000 (start: 20000) */

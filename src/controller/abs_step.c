@@ -132,7 +132,9 @@ typedef struct abs_decision {
     uint8_t situation;
     uint16_t nose_quiet;   /* SR-14 monitor: silent nose-sensor periods, saturating */
     uint8_t nose_dead;     /* nose sensor declared failed (latched) */
-    uint8_t faults;        /* the frame's fault bits plus the latched nose failure */
+    uint16_t wheel_bad;    /* SR-15 monitor: implausible wheel-sensor periods, saturating */
+    uint8_t wheel_dead;    /* wheel sensor declared failed (latched) */
+    uint8_t faults;        /* the frame's fault bits plus the latched sensor failures */
 } abs_decision_t;
 
 /* Ranges of the decision record after each stage (macros, not predicates,
@@ -145,6 +147,9 @@ typedef struct abs_decision {
 #define abs_nose_mon_ok(d, dead_periods)                                                  \
     ((d)->nose_quiet <= (dead_periods) && (d)->nose_dead <= 1)
 
+#define abs_wheel_mon_ok(d, dead_periods)                                                 \
+    ((d)->wheel_bad <= (dead_periods) && (d)->wheel_dead <= 1)
+
 #define abs_mode_ok(d)                                                                    \
     (0 <= (d)->ref_mmps <= ABS_SPEED_MAX && (d)->wow <= 1 && (d)->spun_up <= 1 &&         \
      (d)->passthrough <= 1 &&                                                             \
@@ -154,14 +159,25 @@ typedef struct abs_decision {
         (d)->lock_flag == 0 && (d)->decel_flag == 0 && (d)->slip_flag == 0) &&            \
      ((d)->wow == 0 ==> (d)->spun_up == 0))
 
+/* skid now (4E/5E flag set) and in the last period, as 0/1 terms */
+#define abs_skid_of(decel, slip) ((decel) == 1 || (slip) == 1 ? 1 : 0)
+
 #define abs_recovery_ok(d, hold_periods)                                                  \
     ((d)->onset_dac <= ABS_DAC_MAX && (d)->recovering <= 1 && (d)->hold_left <= (hold_periods))
 
-#define abs_decision_ok(d, wheel_max, nose_max, hold_periods, dead_periods)               \
+#define abs_decision_ok(d, wheel_max, nose_max, hold_periods, dead_periods, wdead_periods) \
     (abs_measure_ok(d, wheel_max, nose_max) && abs_nose_mon_ok(d, dead_periods) &&        \
+     abs_wheel_mon_ok(d, wdead_periods) &&                                                \
      abs_mode_ok(d) &&                                                                    \
      abs_recovery_ok(d, hold_periods) && (d)->cmd_q8 <= ABS_CMD_Q8_MAX &&                 \
      (d)->reapply_target_dac <= ABS_DAC_MAX && 1 <= (d)->situation <= 10)
+
+/* "check ensures" below: a functional rule that is proved for the stage but
+ * not handed to its caller. abs_step's goals carry every callee
+ * postcondition as a hypothesis; with the ring sums' recursive definition
+ * and the situation and law rules among them, z3, cvc4 and cvc5 timed out on
+ * step goals they prove in a second without them. The rules abs_step states
+ * itself (lock, skid flags, SR-15, reference) stay plain ensures. */
 
 /* Windowed speeds of this period: pulse sums over the last N periods (the
  * new counts and the N-1 newest in the ring) and the deceleration (their
@@ -174,6 +190,10 @@ typedef struct abs_decision {
     ensures abs_measure_ok(d, s->wheel_max_pulses, s->nose_max_pulses);
     ensures d->head == (s->head + 1) % ABS_RING_SIZE;
     ensures d->wheel_pulses == wheel_pulses && d->nose_pulses == nose_pulses;
+    check ensures SR_16_wheel_speed: d->wheel_mmps == (abs_wheel_window(s, wheel_pulses) * s->wheel_scale_q8) / 256;
+    check ensures SR_16_nose_speed: d->nose_mmps == (abs_nose_window(s, nose_pulses) * s->nose_scale_q8) / 256;
+    check ensures SR_16_decel: d->decel_mmps2 ==
+              (abs_wheel_prev_window(s) - abs_wheel_window(s, wheel_pulses)) * s->wheel_decel_k;
 */
 static void measure_speeds(const abs_state_t *s, uint16_t wheel_pulses, uint16_t nose_pulses,
                            abs_decision_t *d)
@@ -185,6 +205,8 @@ static void measure_speeds(const abs_state_t *s, uint16_t wheel_pulses, uint16_t
     /*@ loop invariant 1 <= i <= n;
         loop invariant wheel_new <= i * s->wheel_max_pulses && wheel_new <= i * 4096;
         loop invariant nose_new <= i * s->nose_max_pulses && nose_new <= i * 4096;
+        loop invariant wheel_new == wheel_pulses + abs_wheel_sum(s, 1, i);
+        loop invariant nose_new == nose_pulses + abs_nose_sum(s, 1, i);
         loop assigns i, wheel_new, nose_new;
         loop variant n - i;
     */
@@ -197,6 +219,7 @@ static void measure_speeds(const abs_state_t *s, uint16_t wheel_pulses, uint16_t
     uint32_t wheel_old = 0u;
     /*@ loop invariant 0 <= i <= n;
         loop invariant wheel_old <= i * s->wheel_max_pulses && wheel_old <= i * 4096;
+        loop invariant wheel_old == abs_wheel_sum(s, n, n + i);
         loop assigns i, wheel_old;
         loop variant n - i;
     */
@@ -242,6 +265,7 @@ static void measure_speeds(const abs_state_t *s, uint16_t wheel_pulses, uint16_t
     ensures SR_14_fault_bit: d->faults ==
               v->faults + (d->nose_dead == 1 && v->nose_valid == 1 ? ABS_FAULT_NOSE_SENSOR : 0);
     ensures SR_14_fault_bit_set: d->nose_dead == 1 ==> abs_fault_set(d->faults, ABS_FAULT_NOSE_SENSOR);
+    ensures d->faults <= 15;
     ensures SR_10_other_bits_kept:
               (abs_fault_set(d->faults, ABS_FAULT_WHEEL_SENSOR) <==> abs_fault_set(v->faults, ABS_FAULT_WHEEL_SENSOR)) &&
               (abs_fault_set(d->faults, ABS_FAULT_PRESSURE_SENSOR) <==> abs_fault_set(v->faults, ABS_FAULT_PRESSURE_SENSOR)) &&
@@ -277,6 +301,7 @@ static void nose_monitor(const abs_state_t *s, const abs_inputs_t *v, uint32_t s
     ensures 0 <= \result <= ABS_SPEED_MAX;
     ensures \result >= wheel && \result >= last_ref - ramp_mmps;
     ensures nose_valid == 1 ==> \result >= nose;
+    ensures SR_16_reference_rule: \result == abs_ref(last_ref, ramp_mmps, wheel, nose, nose_valid);
 */
 static int32_t reference_speed(int32_t last_ref, uint32_t ramp_mmps, int32_t wheel, int32_t nose,
                                uint8_t nose_valid)
@@ -315,6 +340,8 @@ static uint16_t next_since_wow(uint8_t wow, uint16_t since)
     ensures \result <= 1;
     ensures wow == 0 ==> \result == 0;
     ensures wow == 1 && spun_up == 1 ==> \result == 1;
+    ensures SR_04_spinup_rule: \result == abs_spinup(wow, spun_up, since, timeout_periods, wheel, ref,
+                                                     speed_mmps, ratio_q10);
 */
 static uint8_t spinup_latch(uint8_t wow, uint8_t spun_up, uint16_t since, uint16_t timeout_periods,
                             int32_t wheel, int32_t ref, uint32_t speed_mmps, uint16_t ratio_q10)
@@ -336,6 +363,7 @@ static uint8_t spinup_latch(uint8_t wow, uint8_t spun_up, uint16_t since, uint16
     requires press_valid == 1 ==> adc < ABS_ADC_MAX;
     assigns \nothing;
     ensures \result <= cmd_dac;
+    ensures \result == abs_onset(cmd_dac, press_valid, adc, scale_q12);
 */
 static uint16_t onset_pressure(uint16_t cmd_dac, uint8_t press_valid, uint16_t adc,
                                uint32_t scale_q12)
@@ -354,6 +382,8 @@ static uint16_t onset_pressure(uint16_t cmd_dac, uint8_t press_valid, uint16_t a
     requires init_dac <= ABS_DAC_MAX && reapply_dac <= demand <= ABS_DAC_MAX;
     assigns \nothing;
     ensures \result <= ABS_CMD_Q8_MAX;
+    ensures SR_09_law: \result == abs_law(sit, cmd_q8, passthrough, demand, init_dac, reapply_dac,
+                                          drop_q8, release_q8, reapply_q8, apply_q8);
     behavior release_full:
       assumes sit == ABS_SIT_AIRBORNE || sit == ABS_SIT_NO_SPINUP || sit == ABS_SIT_LOCKED;
       ensures SR_03_SR_04_SR_05_full_release: \result == 0;
@@ -421,20 +451,133 @@ static uint32_t clamp_to_demand(uint32_t cmd_q8, uint16_t demand)
     return (cmd_q8 > demand_q8) ? demand_q8 : cmd_q8;
 }
 
-/* Mode of the period: reference speed, touchdown latches (1E, 2E), manual
- * braking, and the skid-detection flags with their hysteresis (3E-5E),
- * which are reset outside modulation. [SR-05, SR-07] */
+/* Reference (aircraft) speed of the period: the nose-wheel speed when the
+ * nose sensor is usable, never below the windowed wheel speed nor below a
+ * ramp from the last reference; without a usable nose speed (count out of
+ * range, SR-10, or declared failed, SR-14) the slower fault ramp. [SR-16] */
+/*@ requires \valid_read(s) && \valid_read(v) && \valid(d);
+    requires \separated(d, s) && \separated(d, v);
+    requires 0 <= s->ref_mmps <= ABS_SPEED_MAX && 1 <= s->ref_ramp_mmps <= 1000;
+    requires 1 <= s->ref_fault_ramp_mmps <= s->ref_ramp_mmps;
+    requires 0 <= d->wheel_mmps <= ABS_SPEED_MAX && 0 <= d->nose_mmps <= ABS_SPEED_MAX;
+    requires v->nose_valid <= 1 && d->nose_dead <= 1;
+    assigns d->ref_mmps;
+    ensures 0 <= d->ref_mmps <= ABS_SPEED_MAX;
+    ensures SR_16_reference: d->ref_mmps ==
+              abs_ref(s->ref_mmps, abs_nose_usable(v->nose_valid, d->nose_dead) == 1 ? s->ref_ramp_mmps
+                                                                                   : s->ref_fault_ramp_mmps,
+                      d->wheel_mmps, d->nose_mmps, abs_nose_usable(v->nose_valid, d->nose_dead));
+    ensures SR_14_fault_ramp: d->nose_dead == 1 ==> d->ref_mmps >= s->ref_mmps - s->ref_fault_ramp_mmps;
+*/
+static void estimate_reference(const abs_state_t *s, const abs_inputs_t *v, abs_decision_t *d)
+{
+    /* SR-10, SR-14: without a usable nose speed, the slower fault ramp */
+    const uint8_t nose_ok = (v->nose_valid != 0u && d->nose_dead == 0u) ? 1u : 0u;
+    const uint32_t ramp = (nose_ok != 0u) ? s->ref_ramp_mmps : s->ref_fault_ramp_mmps;
+    d->ref_mmps = reference_speed(s->ref_mmps, ramp, d->wheel_mmps, d->nose_mmps, nose_ok);
+}
+
+/* SR-15: "a wheel sensor that reads what no wheel can do is declared
+ * failed". A dead transducer reads 0, which is also what a locked wheel
+ * reads; the difference is time: the unit releases a locked wheel (3E) and
+ * a released wheel spins up again within a fraction of a second on any
+ * runway, so a reading below lock_enter_ratio x the reference that lasts
+ * wheel_dead_periods with the unit armed and the reference at low_speed or
+ * faster is the sensor, not the wheel. A count stuck high shows as a wheel
+ * faster than the nose wheel by wheel_over_ratio, which a free-rolling or
+ * braked wheel cannot be. The failure is latched (an intermittent sensor is
+ * not trusted again in the same landing): WHEEL fault, antiskid inop, the
+ * pedal passes through (manual braking). */
+/*@ requires \valid_read(s) && \valid_read(p) && \valid_read(v) && \valid(d);
+    requires \separated(d, s) && \separated(d, p) && \separated(d, v);
+    requires 1 <= s->wheel_dead_periods <= 20000 && s->wheel_bad <= s->wheel_dead_periods;
+    requires s->wheel_dead <= 1;
+    requires p->lock_enter_ratio_q10 <= 1024 && p->wheel_over_ratio_q10 <= 2048;
+    requires p->low_speed_mmps <= 30000;
+    requires 0 <= d->wheel_mmps <= ABS_SPEED_MAX && 0 <= d->nose_mmps <= ABS_SPEED_MAX;
+    requires 0 <= d->ref_mmps <= ABS_SPEED_MAX && d->nose_dead <= 1;
+    requires v->wow <= 1 && v->armed <= 1 && v->wheel_valid <= 1 && v->nose_valid <= 1;
+    requires d->faults <= 15;
+    requires v->wheel_valid == 1 <==> !abs_fault_set(d->faults, ABS_FAULT_WHEEL_SENSOR);
+    assigns d->wheel_bad, d->wheel_dead, d->faults;
+    ensures abs_wheel_mon_ok(d, s->wheel_dead_periods);
+    ensures SR_15_count: d->wheel_bad ==
+              (abs_wheel_implausible(v->wow, v->armed, v->wheel_valid,
+                                     abs_nose_usable(v->nose_valid, d->nose_dead), d->ref_mmps,
+                                     d->wheel_mmps, d->nose_mmps, p->low_speed_mmps,
+                                     p->lock_enter_ratio_q10, p->wheel_over_ratio_q10) == 1
+                 ? (s->wheel_bad < s->wheel_dead_periods ? s->wheel_bad + 1 : s->wheel_bad) : 0);
+    ensures SR_15_latched: s->wheel_dead == 1 ==> d->wheel_dead == 1;
+    ensures SR_15_declared: d->wheel_dead == 1 <==>
+              (s->wheel_dead == 1 || d->wheel_bad == s->wheel_dead_periods);
+    ensures SR_15_fault_bit: d->faults ==
+              \old(d->faults) + (d->wheel_dead == 1 && v->wheel_valid == 1 ? ABS_FAULT_WHEEL_SENSOR : 0);
+    ensures SR_15_fault_bit_set: d->wheel_dead == 1 ==> abs_fault_set(d->faults, ABS_FAULT_WHEEL_SENSOR);
+    ensures d->faults <= 15;
+    ensures SR_10_other_bits_kept:
+              (abs_fault_set(d->faults, ABS_FAULT_NOSE_SENSOR) <==> abs_fault_set(\old(d->faults), ABS_FAULT_NOSE_SENSOR)) &&
+              (abs_fault_set(d->faults, ABS_FAULT_PRESSURE_SENSOR) <==> abs_fault_set(\old(d->faults), ABS_FAULT_PRESSURE_SENSOR)) &&
+              (abs_fault_set(d->faults, ABS_FAULT_INPUT_RANGE) <==> abs_fault_set(\old(d->faults), ABS_FAULT_INPUT_RANGE));
+*/
+static void wheel_monitor(const abs_state_t *s, const abs_params_t *p, const abs_inputs_t *v,
+                          abs_decision_t *d)
+{
+    /* unsigned: 2048 x (2^21 - 1) needs all 32 bits */
+    const uint32_t wheel_q10 = (uint32_t)d->wheel_mmps * 1024u;
+    const uint32_t ref = (uint32_t)d->ref_mmps;
+    const uint32_t nose = (uint32_t)d->nose_mmps;
+    const uint8_t nose_ok = (v->nose_valid != 0u && d->nose_dead == 0u) ? 1u : 0u;
+    const uint8_t reads_locked = (wheel_q10 < (uint32_t)p->lock_enter_ratio_q10 * ref) ? 1u : 0u;
+    const uint8_t reads_fast =
+        (nose_ok != 0u && nose >= p->low_speed_mmps &&
+         wheel_q10 > (uint32_t)p->wheel_over_ratio_q10 * nose) ? 1u : 0u;
+    uint16_t bad = 0u;
+    if (v->wow == 1u && v->armed == 1u && v->wheel_valid == 1u && ref >= p->low_speed_mmps &&
+        (reads_locked != 0u || reads_fast != 0u)) {
+        bad = (s->wheel_bad < s->wheel_dead_periods) ? (uint16_t)(s->wheel_bad + 1u) : s->wheel_bad;
+    }
+    const uint8_t dead = (s->wheel_dead == 1u || bad == s->wheel_dead_periods) ? 1u : 0u;
+    /* an out-of-range count has set the bit already (validate_inputs) */
+    uint8_t faults = d->faults;
+    if (dead == 1u && v->wheel_valid == 1u) {
+        faults = (uint8_t)(faults + ABS_FAULT_WHEEL_SENSOR);
+    }
+    d->wheel_bad = bad;
+    d->wheel_dead = dead;
+    d->faults = faults;
+}
+
+/* Mode of the period: touchdown latches (1E, 2E), manual braking, and the
+ * skid-detection flags with their hysteresis (3E-5E), which are reset
+ * outside modulation. Each result is stated as its rule (both directions):
+ * a changed comparison or argument leaves a goal unproved. [SR-05, SR-07] */
 /*@ requires \valid_read(s) && \valid_read(p) && \valid_read(v) && \valid(d);
     requires \separated(d, s) && \separated(d, p) && \separated(d, v);
     requires abs_params_ok(p) && abs_state_ok(s);
     requires abs_measure_ok(d, s->wheel_max_pulses, s->nose_max_pulses);
     requires abs_nose_mon_ok(d, s->nose_dead_periods);
+    requires abs_wheel_mon_ok(d, s->wheel_dead_periods);
+    requires 0 <= d->ref_mmps <= ABS_SPEED_MAX;
     requires v->wow <= 1 && v->armed <= 1 && v->wheel_valid <= 1 && v->nose_valid <= 1;
-    assigns d->ref_mmps, d->since_wow, d->wow, d->spun_up, d->passthrough, d->modulating,
+    assigns d->since_wow, d->wow, d->spun_up, d->passthrough, d->modulating,
             d->lock_flag, d->decel_flag, d->slip_flag;
     ensures abs_mode_ok(d) && d->wow == v->wow;
-    ensures v->armed == 0 || v->wheel_valid == 0 ==> d->passthrough == 1;
-    ensures SR_14_fault_ramp: d->nose_dead == 1 ==> d->ref_mmps >= s->ref_mmps - s->ref_fault_ramp_mmps;
+    check ensures d->since_wow == (v->wow == 0 ? 0 : (s->since_wow < 65535 ? s->since_wow + 1 : 65535));
+    check ensures SR_04_spinup: d->spun_up == abs_spinup(v->wow, s->spun_up, d->since_wow, s->spinup_periods,
+                                                   d->wheel_mmps, d->ref_mmps, p->spinup_speed_mmps,
+                                                   p->spinup_ratio_q10);
+    ensures SR_13_SR_15_passthrough: d->passthrough ==
+              (v->armed == 0 || v->wheel_valid == 0 || d->wheel_dead == 1 ||
+               d->ref_mmps < p->low_speed_mmps ? 1 : 0);
+    ensures SR_05_lock_rule: d->lock_flag ==
+              (d->modulating == 1 ? abs_lock(s->lock_flag, d->ref_mmps, d->wheel_mmps, p->lock_min_speed_mmps,
+                                             p->lock_enter_ratio_q10, p->lock_exit_ratio_q10) : 0);
+    ensures SR_07_decel_rule: d->decel_flag ==
+              (d->modulating == 1 ? abs_hyst(s->decel_flag, d->decel_mmps2, p->decel_enter_mmps2,
+                                             p->decel_exit_mmps2) : 0);
+    ensures SR_07_slip_rule: d->slip_flag ==
+              (d->modulating == 1 ? abs_hyst(s->slip_flag, abs_slip(d->ref_mmps, d->wheel_mmps),
+                                             p->slip_enter_q10, p->slip_exit_q10) : 0);
     ensures SR_07_decel_set: s->decel_flag == 0 && d->decel_flag == 1 ==>
               d->decel_mmps2 >= p->decel_enter_mmps2;
     ensures SR_07_decel_clear: s->decel_flag == 1 && d->decel_flag == 0 ==>
@@ -448,15 +591,13 @@ static void decide_mode(const abs_state_t *s, const abs_params_t *p, const abs_i
                         abs_decision_t *d)
 {
     const int32_t wheel = d->wheel_mmps;
-    /* SR-10, SR-14: without a usable nose speed, the slower fault ramp */
-    const uint8_t nose_ok = (v->nose_valid != 0u && d->nose_dead == 0u) ? 1u : 0u;
-    const uint32_t ramp = (nose_ok != 0u) ? s->ref_ramp_mmps : s->ref_fault_ramp_mmps;
-    const int32_t ref = reference_speed(s->ref_mmps, ramp, wheel, d->nose_mmps, nose_ok);
+    const int32_t ref = d->ref_mmps;
     const uint16_t since_wow = next_since_wow(v->wow, s->since_wow);
     const uint8_t spun_up = spinup_latch(v->wow, s->spun_up, since_wow, s->spinup_periods, wheel,
                                          ref, p->spinup_speed_mmps, p->spinup_ratio_q10);
-    const uint8_t passthrough =
-        (v->armed == 0u || v->wheel_valid == 0u || ref < (int32_t)p->low_speed_mmps) ? 1u : 0u;
+    /* SR-13, SR-15: manual braking when the unit cannot or must not modulate */
+    const uint8_t passthrough = (v->armed == 0u || v->wheel_valid == 0u || d->wheel_dead != 0u ||
+                                 ref < (int32_t)p->low_speed_mmps) ? 1u : 0u;
     /* spun_up implies weight on wheels (spinup_latch clears it airborne) */
     const uint8_t modulating = (spun_up != 0u && passthrough == 0u) ? 1u : 0u;
     uint8_t lock_flag = 0u;
@@ -470,7 +611,6 @@ static void decide_mode(const abs_state_t *s, const abs_params_t *p, const abs_i
         slip_flag = abs_hysteresis(s->slip_flag, abs_slip_q10(ref, wheel),
                                    (int32_t)p->slip_enter_q10, (int32_t)p->slip_exit_q10);
     }
-    d->ref_mmps = ref;
     d->since_wow = since_wow;
     d->wow = v->wow;
     d->spun_up = spun_up;
@@ -491,6 +631,21 @@ static void decide_mode(const abs_state_t *s, const abs_params_t *p, const abs_i
     requires v->press_valid <= 1 && (v->press_valid == 1 ==> press_adc < ABS_ADC_MAX);
     assigns d->onset_dac, d->recovering, d->hold_left;
     ensures abs_recovery_ok(d, s->hold_periods);
+    check ensures SR_06_onset_rule: d->onset_dac ==
+              (d->modulating == 1 && abs_skid_of(d->decel_flag, d->slip_flag) == 1 &&
+               abs_skid_of(s->decel_flag, s->slip_flag) == 0
+                 ? abs_onset(s->cmd_q8 / 256, v->press_valid, press_adc, s->press_scale_q12)
+                 : s->onset_dac);
+    check ensures SR_08_recovery_rule: d->recovering ==
+              (d->modulating == 0 ? 0 :
+               abs_skid_of(d->decel_flag, d->slip_flag) == 1 && abs_skid_of(s->decel_flag, s->slip_flag) == 0 ? 0 :
+               abs_skid_of(d->decel_flag, d->slip_flag) == 0 && abs_skid_of(s->decel_flag, s->slip_flag) == 1 ? 1 :
+               s->recovering);
+    check ensures SR_08_hold_rule: d->hold_left ==
+              (d->modulating == 0 ? 0 :
+               abs_skid_of(d->decel_flag, d->slip_flag) == 1 && abs_skid_of(s->decel_flag, s->slip_flag) == 0 ? 0 :
+               abs_skid_of(d->decel_flag, d->slip_flag) == 0 && abs_skid_of(s->decel_flag, s->slip_flag) == 1 ?
+                 s->hold_periods : s->hold_left);
 */
 static void decide_recovery(const abs_state_t *s, const abs_inputs_t *v, uint16_t press_adc,
                             abs_decision_t *d)
@@ -530,10 +685,29 @@ static void decide_recovery(const abs_state_t *s, const abs_inputs_t *v, uint16_
     requires abs_measure_ok(d, s->wheel_max_pulses, s->nose_max_pulses);
     requires abs_mode_ok(d) && abs_recovery_ok(d, s->hold_periods) && d->wow == v->wow;
     requires abs_nose_mon_ok(d, s->nose_dead_periods);
+    requires abs_wheel_mon_ok(d, s->wheel_dead_periods);
     requires v->demand_dac <= ABS_DAC_MAX;
     assigns d->reapply_target_dac, d->situation, d->cmd_q8, d->hold_left, d->recovering;
     ensures abs_decision_ok(d, s->wheel_max_pulses, s->nose_max_pulses, s->hold_periods,
-                            s->nose_dead_periods);
+                            s->nose_dead_periods, s->wheel_dead_periods);
+    check ensures SR_08_reapply_target: d->reapply_target_dac ==
+              (abs_scale(d->onset_dac, p->reapply_ratio_q10) > v->demand_dac ? v->demand_dac
+                 : abs_scale(d->onset_dac, p->reapply_ratio_q10));
+    check ensures SR_09_situation_rule: d->situation ==
+              abs_situation(d->wow, d->spun_up, d->passthrough, d->lock_flag,
+                            abs_skid_of(d->decel_flag, d->slip_flag),
+                            abs_skid_of(s->decel_flag, s->slip_flag), d->decel_flag,
+                            s->cmd_q8 / 256 > abs_scale(d->onset_dac, p->drop_ratio_q10) ? 1 : 0,
+                            \old(d->hold_left) > 0 ? 1 : 0,
+                            \old(d->recovering) != 0 && s->cmd_q8 < d->reapply_target_dac * 256 ? 1 : 0);
+    check ensures SR_09_command_rule: d->cmd_q8 ==
+              \let law = abs_law(d->situation, s->cmd_q8, d->passthrough, v->demand_dac,
+                                 abs_scale(d->onset_dac, p->drop_ratio_q10), d->reapply_target_dac,
+                                 s->drop_q8, s->release_q8, s->reapply_q8, s->apply_q8);
+              (law > v->demand_dac * 256 ? v->demand_dac * 256 : law);
+    check ensures SR_08_hold_count: d->hold_left ==
+              (d->situation == ABS_SIT_FINISH ? \old(d->hold_left) - 1 : \old(d->hold_left));
+    check ensures d->recovering == (d->situation == ABS_SIT_INCREASE ? 0 : \old(d->recovering));
     ensures SR_02_not_above_demand: d->cmd_q8 <= v->demand_dac * 256;
     ensures SR_03_airborne_release: v->wow == 0 ==> d->situation == ABS_SIT_AIRBORNE && d->cmd_q8 == 0;
     ensures SR_04_no_spinup_release: d->situation == ABS_SIT_NO_SPINUP ==> d->cmd_q8 == 0;
@@ -605,16 +779,18 @@ static void store_counts(abs_state_t *s, uint16_t head, uint16_t wheel, uint16_t
     requires \separated(s, out, d, v);
     requires abs_state_ok(s);
     requires abs_decision_ok(d, s->wheel_max_pulses, s->nose_max_pulses, s->hold_periods,
-                             s->nose_dead_periods);
+                             s->nose_dead_periods, s->wheel_dead_periods);
     assigns s->wheel_ring[d->head], s->nose_ring[d->head], s->head, s->last_wheel_pulses,
             s->wheel_mmps, s->nose_mmps, s->decel_mmps2,
             s->ref_mmps, s->since_wow, s->wow, s->spun_up, s->modulating, s->lock_flag,
             s->decel_flag, s->slip_flag, s->onset_dac, s->recovering, s->hold_left,
-            s->reapply_target_dac, s->cmd_q8, s->situation, s->nose_quiet, s->nose_dead, *out;
+            s->reapply_target_dac, s->cmd_q8, s->situation, s->nose_quiet, s->nose_dead,
+            s->wheel_bad, s->wheel_dead, *out;
     // abs_state_ok(s), part by part (one goal for all of it timed out)
     ensures s->initialized == 1 && abs_scaling_ok(s) && abs_rates_ok(s);
     ensures abs_ring_ok(s);
     ensures abs_speeds_ok(s) && abs_nose_ok(s);
+    ensures abs_wheel_ok(s);
     ensures s->head < ABS_RING_SIZE && s->last_wheel_pulses <= s->wheel_max_pulses &&
             s->cmd_q8 <= ABS_CMD_Q8_MAX && s->onset_dac <= ABS_DAC_MAX &&
             s->reapply_target_dac <= ABS_DAC_MAX && s->hold_left <= s->hold_periods;
@@ -626,8 +802,13 @@ static void store_counts(abs_state_t *s, uint16_t head, uint16_t wheel, uint16_t
             s->hold_periods == \old(s->hold_periods) &&
             s->reapply_q8 == \old(s->reapply_q8) && s->apply_q8 == \old(s->apply_q8) &&
             s->nose_dead_periods == \old(s->nose_dead_periods) &&
+            s->wheel_dead_periods == \old(s->wheel_dead_periods) &&
             s->ref_fault_ramp_mmps == \old(s->ref_fault_ramp_mmps);
     ensures s->nose_quiet == \old(d->nose_quiet) && s->nose_dead == \old(d->nose_dead);
+    ensures s->wheel_bad == \old(d->wheel_bad) && s->wheel_dead == \old(d->wheel_dead);
+    ensures s->nose_mmps == \old(d->nose_mmps) && s->wow == \old(d->wow) &&
+            s->spun_up == \old(d->spun_up) && s->since_wow == \old(d->since_wow) &&
+            s->onset_dac == \old(d->onset_dac) && s->recovering == \old(d->recovering);
     ensures s->wheel_mmps == \old(d->wheel_mmps) && s->decel_mmps2 == \old(d->decel_mmps2) &&
             s->ref_mmps == \old(d->ref_mmps) && s->modulating == \old(d->modulating) &&
             s->lock_flag == \old(d->lock_flag) && s->decel_flag == \old(d->decel_flag) &&
@@ -636,7 +817,8 @@ static void store_counts(abs_state_t *s, uint16_t head, uint16_t wheel, uint16_t
             s->cmd_q8 == \old(d->cmd_q8) && s->situation == \old(d->situation);
     ensures out->valve_dac == \old(d->cmd_q8) / 256 && out->situation == \old(d->situation) &&
             out->faults == \old(d->faults) &&
-            out->antiskid_inop == (\old(v->armed) == 0 || \old(v->wheel_valid) == 0 ? 1 : 0);
+            out->antiskid_inop ==
+              (\old(v->armed) == 0 || \old(v->wheel_valid) == 0 || \old(d->wheel_dead) == 1 ? 1 : 0);
 */
 static void store_state(abs_state_t *s, abs_output_t *out, const abs_decision_t *d,
                         const abs_inputs_t *v)
@@ -667,14 +849,17 @@ static void store_state(abs_state_t *s, abs_output_t *out, const abs_decision_t 
     s->situation = n.situation;
     s->nose_quiet = n.nose_quiet;
     s->nose_dead = n.nose_dead;
+    s->wheel_bad = n.wheel_bad;
+    s->wheel_dead = n.wheel_dead;
     out->valve_dac = (uint16_t)(n.cmd_q8 / 256u);
     out->situation = n.situation;
     out->faults = n.faults;
-    out->antiskid_inop = (in.armed == 0u || in.wheel_valid == 0u) ? 1u : 0u;
+    out->antiskid_inop = (in.armed == 0u || in.wheel_valid == 0u || n.wheel_dead != 0u) ? 1u : 0u;
     /* the invariant part by part: one small goal each instead of one large one */
     //@ assert abs_scaling_ok(s) && abs_rates_ok(s);
     //@ assert abs_ring_ok(s);
     //@ assert abs_speeds_ok(s) && abs_nose_ok(s);
+    //@ assert abs_wheel_ok(s);
 }
 
 /* Every stage before store_state reads the state as it was at entry. */
@@ -685,6 +870,8 @@ void abs_step(abs_state_t *s, const abs_params_t *p, const abs_frame_t *in, abs_
     abs_decision_t d;
     measure_speeds(s, v.wheel_pulses, v.nose_pulses, &d);
     nose_monitor(s, &v, p->spinup_speed_mmps, &d);
+    estimate_reference(s, &v, &d);
+    wheel_monitor(s, p, &v, &d);
     decide_mode(s, p, &v, &d);
     decide_recovery(s, &v, in->brake_pressure_adc, &d);
     decide_command(s, p, &v, &d);

@@ -34,7 +34,8 @@
 #define ABS_PARAM_DECEL 7     /* decel band out of range or not ordered */
 #define ABS_PARAM_SLIP 8      /* slip band out of range or not ordered */
 #define ABS_PARAM_PRESSURE 9  /* ratios, rates or hold time out of range */
-#define ABS_PARAM_COUNT 10
+#define ABS_PARAM_QUANT 10    /* one sensor count is too coarse for a detector threshold */
+#define ABS_PARAM_COUNT 11
 
 typedef struct abs_state {
     /* derived at init from abs_params_t (constant afterwards) */
@@ -48,6 +49,7 @@ typedef struct abs_state {
     uint32_t ref_ramp_mmps;    /* reference fall limit per period, mm/s */
     uint32_t ref_fault_ramp_mmps; /* the same while the nose sensor is failed (SR-14) */
     uint16_t nose_dead_periods; /* silent nose-sensor periods that declare it failed */
+    uint16_t wheel_dead_periods; /* implausible wheel-sensor periods that declare it failed (SR-15) */
     uint32_t press_scale_q12;  /* pressure ADC count -> DAC count, Q12 */
     uint32_t drop_q8;          /* rates per period, DAC counts Q8 */
     uint32_t release_q8;
@@ -87,6 +89,8 @@ typedef struct abs_state {
     uint8_t situation;         /* situation of the last period, 1..10 */
     uint16_t nose_quiet;       /* consecutive silent nose-sensor periods (SR-14), saturating */
     uint8_t nose_dead;         /* nose sensor declared failed (latched until abs_init) */
+    uint16_t wheel_bad;        /* consecutive implausible wheel-sensor periods (SR-15), saturating */
+    uint8_t wheel_dead;        /* wheel sensor declared failed (latched until abs_init) */
     uint8_t initialized;       /* 1 after a successful abs_init */
 } abs_state_t;
 
@@ -99,6 +103,8 @@ typedef struct abs_state {
     ensures 0 <= \result < ABS_PARAM_COUNT;
     ensures SR_11_refuse_invalid: !\old(abs_params_ok(p)) ==> \result != ABS_PARAM_OK;
     ensures SR_11_valid_state: \result == ABS_PARAM_OK ==> abs_state_ok(s);
+    ensures SR_11_refuse_coarse: \result == ABS_PARAM_OK ==>
+              abs_quant_vals(s->wheel_decel_k, s->wheel_scale_q8, s->nose_scale_q8, p);
     ensures \result == ABS_PARAM_OK ==> s->cmd_q8 == 0 && s->situation == ABS_SIT_AIRBORNE;
     ensures \result != ABS_PARAM_OK ==> s->initialized == 0;
 */
@@ -150,7 +156,8 @@ const char *abs_param_error_text(int code);
     ensures SR_08_hold_bounded: s->hold_left <= s->hold_periods;
     ensures SR_10_fault_discretes: out->faults ==
               \old(abs_fault_bits(in, s->wheel_max_pulses, s->nose_max_pulses)) +
-              (s->nose_dead == 1 && \old(in->nose_pulses) <= s->nose_max_pulses ? ABS_FAULT_NOSE_SENSOR : 0);
+              (s->nose_dead == 1 && \old(in->nose_pulses) <= s->nose_max_pulses ? ABS_FAULT_NOSE_SENSOR : 0) +
+              (s->wheel_dead == 1 && \old(in->wheel_pulses) <= s->wheel_max_pulses ? ABS_FAULT_WHEEL_SENSOR : 0);
     ensures SR_10_wheel_fault: \old(in->wheel_pulses) > s->wheel_max_pulses ==>
               abs_fault_set(out->faults, ABS_FAULT_WHEEL_SENSOR) && out->antiskid_inop == 1 && s->modulating == 0;
     ensures SR_10_nose_fault: \old(in->nose_pulses) > s->nose_max_pulses ==>
@@ -162,13 +169,43 @@ const char *abs_param_error_text(int code);
     ensures SR_10_no_false_fault: (\old(in->wheel_pulses) <= s->wheel_max_pulses &&
               \old(in->nose_pulses) <= s->nose_max_pulses && \old(in->brake_pressure_adc) < ABS_ADC_MAX &&
               \old(in->pedal_adc) <= ABS_ADC_MAX && \old(in->weight_on_wheels) <= 1 && \old(in->abs_switch) <= 1 &&
-              s->nose_dead == 0) ==> out->faults == 0;
+              s->nose_dead == 0 && s->wheel_dead == 0) ==> out->faults == 0;
     ensures SR_14_latched: \old(s->nose_dead) == 1 ==> s->nose_dead == 1;
     ensures SR_14_declared_when_silent: \old(s->nose_dead) == 0 && s->nose_dead == 1 ==>
               s->nose_quiet == s->nose_dead_periods && \old(in->nose_pulses) == 0;
     ensures SR_14_pulse_resets: \old(in->nose_pulses) != 0 ==> s->nose_quiet == 0;
     ensures SR_14_fault_discrete: s->nose_dead == 1 ==> abs_fault_set(out->faults, ABS_FAULT_NOSE_SENSOR);
     ensures SR_14_fault_ramp: s->nose_dead == 1 ==> s->ref_mmps >= \old(s->ref_mmps) - s->ref_fault_ramp_mmps;
+    ensures SR_05_lock_rule: s->lock_flag ==
+              (s->modulating == 1 ? abs_lock(\old(s->lock_flag), s->ref_mmps, s->wheel_mmps,
+                                             \old(p->lock_min_speed_mmps), \old(p->lock_enter_ratio_q10),
+                                             \old(p->lock_exit_ratio_q10)) : 0);
+    ensures SR_07_decel_rule: s->decel_flag ==
+              (s->modulating == 1 ? abs_hyst(\old(s->decel_flag), s->decel_mmps2, \old(p->decel_enter_mmps2),
+                                             \old(p->decel_exit_mmps2)) : 0);
+    ensures SR_07_slip_rule: s->slip_flag ==
+              (s->modulating == 1 ? abs_hyst(\old(s->slip_flag), abs_slip(s->ref_mmps, s->wheel_mmps),
+                                             \old(p->slip_enter_q10), \old(p->slip_exit_q10)) : 0);
+    ensures SR_15_count: s->wheel_bad ==
+              (abs_wheel_implausible(s->wow, \old(in->abs_switch) == 1 ? 1 : 0,
+                                     \old(in->wheel_pulses) <= s->wheel_max_pulses ? 1 : 0,
+                                     abs_nose_usable(\old(in->nose_pulses) <= s->nose_max_pulses ? 1 : 0,
+                                                     s->nose_dead),
+                                     s->ref_mmps, s->wheel_mmps, s->nose_mmps, \old(p->low_speed_mmps),
+                                     \old(p->lock_enter_ratio_q10), \old(p->wheel_over_ratio_q10)) == 1
+                 ? (\old(s->wheel_bad) < s->wheel_dead_periods ? \old(s->wheel_bad) + 1 : \old(s->wheel_bad))
+                 : 0);
+    ensures SR_15_latched: \old(s->wheel_dead) == 1 ==> s->wheel_dead == 1;
+    ensures SR_15_declared_when_implausible: s->wheel_dead == 1 <==>
+              (\old(s->wheel_dead) == 1 || s->wheel_bad == s->wheel_dead_periods);
+    ensures SR_15_manual_braking: s->wheel_dead == 1 ==>
+              out->antiskid_inop == 1 && s->modulating == 0 &&
+              abs_fault_set(out->faults, ABS_FAULT_WHEEL_SENSOR) &&
+              (out->situation == ABS_SIT_INCREASE ==> out->valve_dac == \old(abs_demand(in)));
+    ensures SR_16_reference: s->ref_mmps ==
+              \let nose_ok = abs_nose_usable(\old(in->nose_pulses) <= s->nose_max_pulses ? 1 : 0, s->nose_dead);
+              abs_ref(\old(s->ref_mmps), nose_ok == 1 ? s->ref_ramp_mmps : s->ref_fault_ramp_mmps,
+                      s->wheel_mmps, s->nose_mmps, nose_ok);
     ensures SR_13_disarmed_passthrough: \old(in->abs_switch) != 1 && out->situation == ABS_SIT_INCREASE ==>
               out->valve_dac == \old(abs_demand(in)) && out->antiskid_inop == 1;
 */
