@@ -104,6 +104,25 @@ static int check_with_models(const check_ctx_t *c, const scenario_t *sc)
     }
     /* The sim initialises the controller only for abs_unit = on. */
     int arc = sc->abs_unit == SIM_ABS_ON ? abs_init(&unit, &abs) : 0;
+    if (arc == ABS_PARAM_QUANT) {
+        /* SR-11: name the figures and the keys that set them */
+        char msg[640];
+        (void)snprintf(msg, sizeof msg,
+                       "too coarse for the detectors with abs_unit = on: one wheel pulse over the "
+                       "window is %.1f m/s2 of deceleration (2 x that must be below [abs] "
+                       "decel_enter_mps2 - decel_exit_mps2 = %.1f m/s2) and %.3f m/s of wheel "
+                       "speed, %.3f m/s of nose speed (each at most [abs] lock_enter_ratio x "
+                       "lock_min_speed_mps / 4 = %.3f m/s and spinup_speed_mps / 4 = %.3f m/s); "
+                       "raise control_period_s, [abs] window_periods or [io] *_pulses_per_rev",
+                       (double)unit.wheel_decel_k * 1e-3,
+                       (double)(abs.decel_enter_mmps2 - abs.decel_exit_mmps2) * 1e-3,
+                       (double)unit.wheel_scale_q8 / 256.0 * 1e-3,
+                       (double)unit.nose_scale_q8 / 256.0 * 1e-3,
+                       (double)abs.lock_enter_ratio_q10 / 1024.0 * (double)abs.lock_min_speed_mmps *
+                           0.25e-3,
+                       (double)abs.spinup_speed_mmps * 0.25e-3);
+        return bad(c, "sim", "control_period_s", msg);
+    }
     if (arc != 0) {
         (void)snprintf(c->err, c->err_len, "%s: [abs]: parameters inconsistent: %s", c->path,
                        abs_param_error_text(arc));

@@ -49,6 +49,13 @@ int summary_json_write(FILE *fp, const scenario_file_t *f, const char *source_pa
     json_key_double(&w, "brake_energy_j", s->brake_energy_j);
     json_key_double(&w, "runway_mu_max", s->runway_mu_max);
     write_touchdown(&w, s);
+    json_key_object_begin(&w, "annunciation");
+    json_key_int(&w, "faults_seen", (long)s->faults_seen);
+    json_key_double(&w, "first_fault_time_s", s->first_fault_time_s);
+    json_key_double(&w, "first_inop_time_s", s->first_inop_time_s);
+    json_key_double(&w, "fault_onset_time_s", s->fault_onset_time_s);
+    json_key_double(&w, "latency_s", s->annunciation_latency_s);
+    json_object_end(&w);
     json_key_double(&w, "end_time_s", s->end_time_s);
     json_key_int(&w, "plant_steps", s->plant_steps);
     json_end(&w);

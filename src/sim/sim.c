@@ -29,7 +29,42 @@ typedef struct sim_run_ctx {
     double pedal;
     double valve_cmd_pa;
     long steps;
+    uint32_t faults_seen;
+    double first_fault_t;
+    double first_inop_t;
+    double annunciated_t; /* first fault or inop at or after the fault onset */
 } sim_run_ctx_t;
+
+/* Earliest injected fault of the scenario, -1 if none. */
+static double fault_onset(const sim_faults_t *f)
+{
+    const double t[] = {f->nose_sensor_fail_time_s, f->main_sensor_fail_time_s,
+                        f->pressure_saturate_time_s, f->abs_switch_off_time_s};
+    double first = -1.0;
+    for (size_t i = 0; i < sizeof t / sizeof t[0]; ++i) {
+        if (t[i] >= 0.0 && (first < 0.0 || t[i] < first)) {
+            first = t[i];
+        }
+    }
+    return first;
+}
+
+/* What the crew sees: fault discretes and the antiskid-inop annunciation. */
+static void note_annunciation(sim_run_ctx_t *c, double t)
+{
+    c->faults_seen |= c->out.faults;
+    if (c->out.faults != 0u && c->first_fault_t < 0.0) {
+        c->first_fault_t = t;
+    }
+    if (c->out.antiskid_inop != 0u && c->first_inop_t < 0.0) {
+        c->first_inop_t = t;
+    }
+    const double onset = fault_onset(&c->sc->faults);
+    if (onset >= 0.0 && t >= onset && c->annunciated_t < 0.0 &&
+        (c->out.faults != 0u || c->out.antiskid_inop != 0u)) {
+        c->annunciated_t = t;
+    }
+}
 
 static int fail(char *err, size_t len, int code, const char *msg, const char *detail)
 {
@@ -116,6 +151,7 @@ static void fill_row(const sim_run_ctx_t *c, sim_trace_row_t *r)
     r->situation = c->out.situation;
     r->faults = c->out.faults;
     r->weight_on_wheels = c->wow;
+    r->antiskid_inop = c->out.antiskid_inop;
     r->unit_decel_mps2 = 0.0;
     r->unit_slip = 0.0;
     r->decel_flag = 0u;
@@ -149,6 +185,7 @@ static void unit_period(sim_run_ctx_t *c)
         c->out.antiskid_inop = 1u;
     }
     c->valve_cmd_pa = hwio_valve_command_pa(sc, c->out.valve_dac);
+    note_annunciation(c, t);
 }
 
 /* plant_substeps plant steps over one control period. */
@@ -203,6 +240,9 @@ static int setup(sim_run_ctx_t *c, const scenario_t *sc, char *err, size_t len)
         return fail(err, len, SIM_ERR_PLANT, "plant_init failed", plant_error_text(rc));
     }
     hwio_init(&c->hw, &c->plant);
+    c->first_fault_t = -1.0;
+    c->first_inop_t = -1.0;
+    c->annunciated_t = -1.0;
     metrics_init(&c->met, sc->plant.brake.torque_capacity_nm / sc->plant.main_wheel.radius_m);
     return SIM_OK;
 }
@@ -230,6 +270,12 @@ static void summarise(const sim_run_ctx_t *c, int stopped, double stop_x, double
     out->touchdown_sink_rate_mps = m->td_sink_mps;
     out->touchdown_pitch_rad = m->td_pitch_rad;
     out->nose_touchdown_time_s = c->plant.nose_touchdown_time_s;
+    out->faults_seen = c->faults_seen;
+    out->first_fault_time_s = c->first_fault_t;
+    out->first_inop_time_s = c->first_inop_t;
+    out->fault_onset_time_s = fault_onset(&sc->faults);
+    out->annunciation_latency_s =
+        c->annunciated_t >= 0.0 ? c->annunciated_t - out->fault_onset_time_s : -1.0;
     out->end_time_s = c->plant.time_s;
     out->plant_steps = c->steps;
 }

@@ -52,6 +52,7 @@ typedef struct sim_trace_row {
     uint32_t situation;            /* 1..10 = 1E..10E, 0 for off/ideal */
     uint32_t faults;               /* ABS_FAULT_* bits reported by the unit */
     uint32_t weight_on_wheels;     /* WOW discrete as sent to the unit */
+    uint32_t antiskid_inop;        /* annunciation discrete from the unit (1 = not protecting) */
     /* the unit's own view (abs_unit = on; 0 otherwise), for SR-07 in closed loop */
     double unit_decel_mps2;        /* wheel-surface deceleration the unit measured */
     double unit_slip;              /* slip of the unit's wheel speed against its reference */
@@ -98,6 +99,12 @@ typedef struct sim_summary {
     double touchdown_sink_rate_mps;/* sink rate at main-gear touchdown */
     double touchdown_pitch_rad;    /* pitch at main-gear touchdown */
     double nose_touchdown_time_s;  /* run time of nose-gear touchdown (-1 if never) */
+    uint32_t faults_seen;          /* every ABS_FAULT_* bit the unit reported during the run */
+    double first_fault_time_s;     /* run time of the first nonzero fault word (-1 if never) */
+    double first_inop_time_s;      /* run time antiskid_inop was first raised (-1 if never) */
+    double fault_onset_time_s;     /* earliest injected fault ([faults] keys, -1 if none) */
+    double annunciation_latency_s; /* first fault bit or inop at or after the onset, minus the
+                                      onset (-1 if no fault injected or never annunciated) */
     double end_time_s;             /* run time at the end */
     long plant_steps;              /* plant steps integrated (this run only) */
 } sim_summary_t;

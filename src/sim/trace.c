@@ -34,6 +34,7 @@ const sim_trace_column_t sim_trace_columns[] = {
     COL_U(situation, "1"),
     COL_U(faults, "1"),
     COL_U(weight_on_wheels, "1"),
+    COL_U(antiskid_inop, "1"),
     COL_D(unit_decel_mps2, "m/s^2"),
     COL_D(unit_slip, "1"),
     COL_U(decel_flag, "1"),

@@ -9,14 +9,27 @@
 
 #include "scenario_ini.h"
 
-void test_run_scenario(const char *path, sim_summary_t *out)
+static void run_loaded(const char *path, int override, sim_abs_kind_t unit, sim_summary_t *out)
 {
     static scenario_file_t f;
     char err[1024] = "";
     if (scenario_file_load(path, &f, err, sizeof err) != 0) {
         fail_msg("%s", err);
     }
+    if (override) {
+        f.sc.abs_unit = unit;
+    }
     if (sim_run_single(&f.sc, NULL, NULL, out, err, sizeof err) != SIM_OK) {
         fail_msg("%s: %s", path, err);
     }
+}
+
+void test_run_scenario(const char *path, sim_summary_t *out)
+{
+    run_loaded(path, 0, SIM_ABS_ON, out);
+}
+
+void test_run_scenario_as(const char *path, sim_abs_kind_t unit, sim_summary_t *out)
+{
+    run_loaded(path, 1, unit, out);
 }

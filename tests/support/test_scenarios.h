@@ -10,4 +10,7 @@
 /* Load path and run it; fails the current cmocka test on any error. */
 void test_run_scenario(const char *path, sim_summary_t *out);
 
+/* The same scenario run with another unit (abs_unit = off / ideal / on). */
+void test_run_scenario_as(const char *path, sim_abs_kind_t unit, sim_summary_t *out);
+
 #endif /* SKIDPROOF_TEST_SCENARIOS_H */

@@ -136,6 +136,29 @@ static void e_reapply_ratio(abs_params_t *p) { p->reapply_ratio_q10 = 1025u; }
 static void e_drop_rate(abs_params_t *p) { p->drop_rate_kpa_per_s = 999u; }
 static void e_release_rate(abs_params_t *p) { p->release_rate_kpa_per_s = 1000001u; }
 static void e_reapply_rate(abs_params_t *p) { p->reapply_rate_kpa_per_s = 99u; }
+/* SR-15 parameters and the lock-gap relation (SR-11) */
+static void e_wheel_dead_lo(abs_params_t *p) { p->wheel_dead_ms = 499u; }
+static void e_wheel_dead_hi(abs_params_t *p) { p->wheel_dead_ms = 10001u; }
+static void e_over_lo(abs_params_t *p) { p->wheel_over_ratio_q10 = 1099u; }
+static void e_over_hi(abs_params_t *p) { p->wheel_over_ratio_q10 = 2049u; }
+static void e_lock_gap(abs_params_t *p) { p->lock_min_speed_mmps = p->low_speed_mmps + 1u; }
+static void e_wheel_edges_ok(abs_params_t *p) { p->wheel_dead_ms = 500u; p->wheel_over_ratio_q10 = 2048u; p->lock_min_speed_mmps = p->low_speed_mmps; }
+static void e_wheel_edges_ok2(abs_params_t *p) { p->wheel_dead_ms = 10000u; p->wheel_over_ratio_q10 = 1100u; p->low_speed_mmps = 30000u; }
+/* SR-11 quantization: each relation of abs_quant_vals broken alone */
+static void e_quant_decel(abs_params_t *p) { p->io.period_us = 1000u; } /* 2 x 13.4 m/s2 >= 25 m/s2 band */
+static void e_quant_decel_ok(abs_params_t *p) { p->io.period_us = 1500u; } /* 2 x 6.0 m/s2 < 25 m/s2 */
+static void e_quant_wheel(abs_params_t *p) { p->io.wheel_pulses_per_rev = 512u; p->decel_enter_mmps2 = 200000u; p->decel_exit_mmps2 = 0u; }
+static void e_quant_nose(abs_params_t *p) { p->io.nose_pulses_per_rev = 256u; }
+static void e_quant_spinup(abs_params_t *p)
+{
+    p->io.wheel_pulses_per_rev = 800u; /* 275 mm/s per count > spinup / 4 */
+    p->decel_enter_mmps2 = 200000u;
+    p->decel_exit_mmps2 = 0u;
+    p->lock_enter_ratio_q10 = 922u;
+    p->lock_exit_ratio_q10 = 1024u;
+    p->spinup_speed_mmps = 1000u;
+}
+static void e_quant_spinup_ok(abs_params_t *p) { e_quant_spinup(p); p->spinup_speed_mmps = 1100u; }
 static void e_edge_ok(abs_params_t *p) { p->window_periods = 32u; p->slip_exit_q10 = (uint16_t)(p->slip_enter_q10 - 1u); }
 
 static void test_SR_11_invalid_parameters_refused(void **state)
@@ -182,6 +205,43 @@ static void test_SR_11_invalid_parameters_refused(void **state)
     assert_int_equal(init_with(e_fault_ramp_order), ABS_PARAM_SPEED);
     assert_int_equal(init_with(e_nose_edges_ok), ABS_PARAM_OK);
     assert_int_equal(init_with(e_nose_edges_ok2), ABS_PARAM_OK);
+    assert_int_equal(init_with(e_wheel_dead_lo), ABS_PARAM_SPEED);
+    assert_int_equal(init_with(e_wheel_dead_hi), ABS_PARAM_SPEED);
+    assert_int_equal(init_with(e_over_lo), ABS_PARAM_LOCK);
+    assert_int_equal(init_with(e_over_hi), ABS_PARAM_LOCK);
+    assert_int_equal(init_with(e_wheel_edges_ok), ABS_PARAM_OK);
+    assert_int_equal(init_with(e_wheel_edges_ok2), ABS_PARAM_OK);
+}
+
+/* SR-11: "no lock gap": lock detection starts at or below the speed at
+ * which modulation starts, so no reference speed modulates without it. */
+static void test_SR_11_lock_gap_refused(void **state)
+{
+    (void)state;
+    assert_int_equal(init_with(e_lock_gap), ABS_PARAM_SPEED);
+    abs_params_t p;
+    abs_params_default(&p, &IO);
+    assert_true(p.lock_min_speed_mmps <= p.low_speed_mmps);
+}
+
+/* SR-11: parameter sets whose quantization makes a detector meaningless are
+ * refused, each relation on its own, and accepted one step inside it. */
+static void test_SR_11_coarse_quantization_refused(void **state)
+{
+    (void)state;
+    assert_int_equal(init_with(e_quant_decel), ABS_PARAM_QUANT);
+    assert_int_equal(init_with(e_quant_decel_ok), ABS_PARAM_OK);
+    assert_int_equal(init_with(e_quant_wheel), ABS_PARAM_QUANT);
+    assert_int_equal(init_with(e_quant_nose), ABS_PARAM_QUANT);
+    assert_int_equal(init_with(e_quant_spinup), ABS_PARAM_QUANT);
+    assert_int_equal(init_with(e_quant_spinup_ok), ABS_PARAM_OK);
+    /* the accepted set satisfies every relation (abs_quant_vals) */
+    rig_t r;
+    rig_init(&r);
+    assert_true(2u * r.s.wheel_decel_k < r.p.decel_enter_mmps2 - r.p.decel_exit_mmps2);
+    assert_true(16u * r.s.wheel_scale_q8 <= (uint32_t)r.p.lock_enter_ratio_q10 * r.p.lock_min_speed_mmps);
+    assert_true(16u * r.s.nose_scale_q8 <= (uint32_t)r.p.lock_enter_ratio_q10 * r.p.lock_min_speed_mmps);
+    assert_non_null(strstr(abs_param_error_text(ABS_PARAM_QUANT), "decel_enter - decel_exit"));
 }
 
 /* ---------- prohibitions ---------- */
@@ -207,7 +267,12 @@ static void test_SR_04_no_spinup_release_until_timeout(void **state)
 {
     (void)state;
     rig_t r;
-    rig_init(&r);
+    memset(&r, 0, sizeof r);
+    abs_params_default(&r.p, &IO);
+    /* a timeout shorter than the wheel-sensor monitor's (SR-15), which would
+     * otherwise declare a wheel that never turns a failed sensor first */
+    r.p.spinup_timeout_ms = 1000u;
+    assert_int_equal(abs_init(&r.s, &r.p), ABS_PARAM_OK);
     /* touchdown: weight on wheels, wheels not turning, nose turning */
     const uint32_t timeout = (uint32_t)r.p.spinup_timeout_ms * 1000u / IO.period_us;
     for (uint32_t i = 1; i < timeout; i++) {
@@ -566,6 +631,140 @@ static void silent_nose_periods(rig_t *r, int periods, double wheel_mps)
     }
 }
 
+/* SR-15: a wheel sensor that reads locked for wheel_dead_periods with the
+ * unit armed and the reference at speed is declared failed: latched WHEEL
+ * fault, antiskid inop, manual braking (command = demand). */
+static void test_SR_15_dead_wheel_sensor_declared_failed(void **state)
+{
+    (void)state;
+    rig_t r;
+    rig_init(&r);
+    rig_rollout(&r, 60.0);
+    const int n = (int)r.s.wheel_dead_periods;
+    assert_int_equal(n, 1000); /* 2 s of 2 ms periods */
+    /* the windowed speed falls below lock_enter_ratio x reference within
+     * the window; from then on every period counts */
+    int first = -1;
+    for (int i = 0; i < (int)r.s.window && first < 0; i++) {
+        rig_step(&r, 0.0, 55.0, 1023u, 1u, 1u);
+        if (r.s.wheel_bad == 1u) {
+            first = i;
+        }
+    }
+    assert_true(first >= 0);
+    for (int i = 1; i < n - 1; i++) {
+        rig_step(&r, 0.0, 55.0, 1023u, 1u, 1u);
+    }
+    /* one period short: a locked wheel, released (3E), no fault yet */
+    assert_int_equal(r.s.wheel_bad, (unsigned)(n - 1));
+    assert_int_equal(r.s.wheel_dead, 0u);
+    assert_int_equal(r.out.situation, ABS_SIT_LOCKED);
+    assert_int_equal(r.out.valve_dac, 0u);
+    assert_int_equal(r.out.faults, 0u);
+    rig_step(&r, 0.0, 55.0, 1023u, 1u, 1u);
+    assert_int_equal(r.s.wheel_bad, (unsigned)n);
+    assert_int_equal(r.s.wheel_dead, 1u);
+    assert_int_equal(r.out.faults, ABS_FAULT_WHEEL_SENSOR);
+    assert_int_equal(r.out.antiskid_inop, 1u);
+    assert_int_equal(r.out.situation, ABS_SIT_INCREASE); /* manual braking */
+    assert_int_equal(r.out.valve_dac, 4095u);
+    /* latched: a sensor that comes back is not trusted again */
+    for (int i = 0; i < 100; i++) {
+        rig_step(&r, 50.0, 50.0, 1023u, 1u, 1u);
+    }
+    assert_int_equal(r.s.wheel_dead, 1u);
+    assert_int_equal(r.out.faults, ABS_FAULT_WHEEL_SENSOR);
+    assert_int_equal(r.out.valve_dac, 4095u);
+    /* and pedal demand still rules: no pedal, no brake */
+    rig_step(&r, 50.0, 50.0, 0u, 1u, 1u);
+    assert_int_equal(r.out.valve_dac, 0u);
+}
+
+/* SR-15: a physical lock that the release ends (the wheel spins up again)
+ * restarts the count: no declaration however often it happens. */
+static void test_SR_15_recovering_lock_not_declared(void **state)
+{
+    (void)state;
+    rig_t r;
+    rig_init(&r);
+    rig_rollout(&r, 60.0);
+    const int n = (int)r.s.wheel_dead_periods;
+    for (int k = 0; k < 3; k++) {
+        for (int i = 0; i < n - 1; i++) {
+            rig_step(&r, 0.0, 55.0, 1023u, 1u, 1u);
+        }
+        for (int i = 0; i < 40; i++) {
+            rig_step(&r, 55.0, 55.0, 1023u, 1u, 1u);
+        }
+        assert_int_equal(r.s.wheel_bad, 0u);
+        assert_int_equal(r.s.wheel_dead, 0u);
+    }
+    assert_int_equal(r.out.faults, 0u);
+    assert_int_equal(r.out.antiskid_inop, 0u);
+}
+
+/* SR-15: a count stuck high reads faster than the nose wheel by more than
+ * wheel_over_ratio: declared failed after the same time. */
+static void test_SR_15_stuck_high_wheel_declared_failed(void **state)
+{
+    (void)state;
+    rig_t r;
+    rig_init(&r);
+    rig_rollout(&r, 60.0);
+    const int n = (int)r.s.wheel_dead_periods;
+    for (int i = 0; i < n + 20; i++) {
+        rig_step(&r, 60.0, 40.0, 1023u, 1u, 1u); /* 60 > 1.25 x 40 */
+    }
+    assert_int_equal(r.s.wheel_dead, 1u);
+    assert_true(r.out.faults & ABS_FAULT_WHEEL_SENSOR);
+    assert_int_equal(r.out.antiskid_inop, 1u);
+    /* 1.2 x the nose speed is plausible (rolling-radius spread, nose-wheel bounce) */
+    rig_t q;
+    rig_init(&q);
+    rig_rollout(&q, 60.0);
+    for (int i = 0; i < 2 * n; i++) {
+        rig_step(&q, 48.0, 40.0, 1023u, 1u, 1u);
+    }
+    assert_int_equal(q.s.wheel_dead, 0u);
+    assert_int_equal(q.s.wheel_bad, 0u);
+}
+
+/* SR-15: no count while the unit is not in charge (disarmed: the crew's
+ * own braking may lock the wheel; below low speed; airborne), and none while
+ * the nose wheel is not yet turning (de-rotation). */
+static void test_SR_15_no_count_when_not_in_charge(void **state)
+{
+    (void)state;
+    rig_t r;
+    rig_init(&r);
+    rig_rollout(&r, 60.0);
+    const int n = (int)r.s.wheel_dead_periods;
+    for (int i = 0; i < 2 * n; i++) {
+        rig_step(&r, 0.0, 55.0, 1023u, 1u, 0u); /* disarmed */
+    }
+    assert_int_equal(r.s.wheel_bad, 0u);
+    rig_t slow;
+    rig_init(&slow);
+    rig_rollout(&slow, 4.0); /* below low_speed: pass-through */
+    for (int i = 0; i < 2 * n; i++) {
+        rig_step(&slow, 0.0, 4.0, 1023u, 1u, 1u);
+    }
+    assert_int_equal(slow.s.wheel_bad, 0u);
+    assert_int_equal(slow.s.wheel_dead, 0u);
+    for (int i = 0; i < 2 * n; i++) {
+        rig_step(&r, 0.0, 55.0, 1023u, 0u, 1u); /* airborne */
+    }
+    assert_int_equal(r.s.wheel_bad, 0u);
+    rig_t q;
+    rig_init(&q);
+    for (int i = 0; i < 2 * n; i++) {
+        rig_step(&q, 69.0, 0.0, 1023u, 1u, 1u); /* nose not down: not "faster than the nose" */
+    }
+    assert_int_equal(q.s.wheel_dead, 0u);
+    assert_int_equal(r.s.wheel_dead, 0u);
+    assert_int_equal(r.out.faults, 0u);
+}
+
 static void test_SR_14_silent_nose_sensor_declared_failed(void **state)
 {
     (void)state;
@@ -702,6 +901,12 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_SR_11_defaults_accepted),
         cmocka_unit_test(test_SR_11_invalid_parameters_refused),
+        cmocka_unit_test(test_SR_11_lock_gap_refused),
+        cmocka_unit_test(test_SR_11_coarse_quantization_refused),
+        cmocka_unit_test(test_SR_15_dead_wheel_sensor_declared_failed),
+        cmocka_unit_test(test_SR_15_recovering_lock_not_declared),
+        cmocka_unit_test(test_SR_15_stuck_high_wheel_declared_failed),
+        cmocka_unit_test(test_SR_15_no_count_when_not_in_charge),
         cmocka_unit_test(test_SR_03_airborne_full_release),
         cmocka_unit_test(test_since_wow_saturates_on_long_ground_roll),
         cmocka_unit_test(test_SR_04_no_spinup_release_until_timeout),
