@@ -49,6 +49,15 @@ int summary_json_write(FILE *fp, const scenario_file_t *f, const char *source_pa
     json_key_double(&w, "brake_energy_j", s->brake_energy_j);
     json_key_double(&w, "runway_mu_max", s->runway_mu_max);
     write_touchdown(&w, s);
+    /* control periods per situation: "0" for units without situation
+     * logic (off, ideal), "1".."10" for 1E..10E */
+    json_key_object_begin(&w, "situation_periods");
+    for (int k = 0; k <= 10; k++) {
+        char key[4];
+        (void)snprintf(key, sizeof key, "%d", k);
+        json_key_int(&w, key, s->situation_periods[k]);
+    }
+    json_object_end(&w);
     json_key_object_begin(&w, "annunciation");
     json_key_int(&w, "faults_seen", (long)s->faults_seen);
     json_key_double(&w, "first_fault_time_s", s->first_fault_time_s);

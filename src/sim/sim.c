@@ -30,6 +30,7 @@ typedef struct sim_run_ctx {
     double valve_cmd_pa;
     long steps;
     uint32_t faults_seen;
+    long situation_periods[11];
     double first_fault_t;
     double first_inop_t;
     double annunciated_t; /* first fault or inop at or after the fault onset */
@@ -53,6 +54,9 @@ static double fault_onset(const sim_faults_t *f)
 static void note_annunciation(sim_run_ctx_t *c, double t)
 {
     c->faults_seen |= c->out.faults;
+    if (c->out.situation <= 10u) {
+        c->situation_periods[c->out.situation]++;
+    }
     if (c->out.faults != 0u && c->first_fault_t < 0.0) {
         c->first_fault_t = t;
     }
@@ -271,6 +275,7 @@ static void summarise(const sim_run_ctx_t *c, int stopped, double stop_x, double
     out->touchdown_pitch_rad = m->td_pitch_rad;
     out->nose_touchdown_time_s = c->plant.nose_touchdown_time_s;
     out->faults_seen = c->faults_seen;
+    memcpy(out->situation_periods, c->situation_periods, sizeof out->situation_periods);
     out->first_fault_time_s = c->first_fault_t;
     out->first_inop_time_s = c->first_inop_t;
     out->fault_onset_time_s = fault_onset(&sc->faults);

@@ -99,6 +99,7 @@ typedef struct sim_summary {
     double touchdown_sink_rate_mps;/* sink rate at main-gear touchdown */
     double touchdown_pitch_rad;    /* pitch at main-gear touchdown */
     double nose_touchdown_time_s;  /* run time of nose-gear touchdown (-1 if never) */
+    long situation_periods[11];    /* control periods spent in each situation code 0..10 */
     uint32_t faults_seen;          /* every ABS_FAULT_* bit the unit reported during the run */
     double first_fault_time_s;     /* run time of the first nonzero fault word (-1 if never) */
     double first_inop_time_s;      /* run time antiskid_inop was first raised (-1 if never) */
