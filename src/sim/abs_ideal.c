@@ -1,6 +1,7 @@
 /* abs_ideal.c -- slip-at-peak oracle; see abs_ideal.h and docs/model.md. */
 #include "abs_ideal.h"
 
+#include "brake_limit.h"
 #include "friction.h"
 
 double abs_ideal_torque(const plant_state_t *s, const plant_params_t *p, double normal_n,
@@ -17,6 +18,8 @@ double abs_ideal_torque(const plant_state_t *s, const plant_params_t *p, double 
     double t = mu_peak * mu_ratio_of_slip(f, sp) * normal_n * w->radius_m - roll +
                w->inertia_kgm2 * (s->main_omega_radps - target) / (2.0 * dt_s);
     double pedal = pedal_fraction < 0.0 ? 0.0 : (pedal_fraction > 1.0 ? 1.0 : pedal_fraction);
-    double cap = pedal * p->brake.torque_capacity_nm;
+    /* no better than the plant's brake at the demanded pressure (the
+     * hydraulics are bypassed in torque mode, their ceiling is not) */
+    double cap = brake_static_torque_nm(p, pedal * p->hydraulics.supply_pressure_pa);
     return t < 0.0 ? 0.0 : (t > cap ? cap : t);
 }

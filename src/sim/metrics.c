@@ -3,13 +3,15 @@
 
 #include <string.h>
 
+#include "brake_limit.h"
+
 #define SPINUP_SLIP 0.2
 #define SPINUP_WINDOW_S 3.0 /* a wheel not spun up by then counts as spun up (and locked) */
 
-void metrics_init(metrics_t *m, double brake_force_cap_n)
+void metrics_init(metrics_t *m, const plant_params_t *p)
 {
     memset(m, 0, sizeof *m);
-    m->brake_force_cap_n = brake_force_cap_n;
+    m->plant = p;
     m->td_time_s = -1.0;
 }
 
@@ -45,18 +47,21 @@ void metrics_step(metrics_t *m, const sim_config_t *cfg, const plant_state_t *be
         m->friction_impulse_ns += aux->main_friction_n * dt_s;
         const double peak_n = aux->mu_peak_available * aux->main_normal_n;
         m->peak_impulse_ns += peak_n * dt_s;
-        /* the brake caps what the unit can obtain, but the wheel's own inertia
-         * (spin-up) can add friction beyond the brake torque: never count less
-         * than was obtained, never more than the peak */
-        const double friction_n = aux->main_friction_n;
-        const double reachable_n = friction_n > m->brake_force_cap_n ? friction_n : m->brake_force_cap_n;
-        m->available_impulse_ns += (peak_n < reachable_n ? peak_n : reachable_n) * dt_s;
+        m->braking_time_s += dt_s;
+        const double demand_pa = pedal * m->plant->hydraulics.supply_pressure_pa;
+        const double brake_n =
+            brake_static_torque_nm(m->plant, demand_pa) / m->plant->main_wheel.radius_m;
+        if (brake_n > peak_n) {
+            m->tyre_friction_ns += aux->main_friction_n * dt_s;
+            m->tyre_peak_ns += peak_n * dt_s;
+            m->tyre_limited_time_s += dt_s;
+        }
     }
 }
 
 double metrics_efficiency(const metrics_t *m)
 {
-    return m->available_impulse_ns > 0.0 ? m->friction_impulse_ns / m->available_impulse_ns : 0.0;
+    return m->tyre_peak_ns > 0.0 ? m->tyre_friction_ns / m->tyre_peak_ns : 0.0;
 }
 
 double metrics_friction_utilisation(const metrics_t *m)

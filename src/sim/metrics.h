@@ -3,13 +3,15 @@
  * Definitions (docs/model.md, "Metrics"):
  *  - braking: pedal demand > 0, main wheel loaded, ground speed above
  *    locked_min_speed_mps;
+ *  - tyre-limited braking: braking while the brake at the demanded pressure
+ *    (brake_static_torque_nm at pedal x supply, over the rolling radius) can
+ *    exceed the peak friction mu_peak_available * main normal load, so that
+ *    the wheel would lock without antiskid; torque-limited otherwise (the
+ *    brake, not the tyre, is the limit: no unit can do better there);
  *  - antiskid efficiency: integral of the braking friction force over the
- *    integral of the friction force obtainable, while braking: the lesser of
- *    mu_peak_available * main normal load and the brake's torque capacity
- *    over the rolling radius (no unit can use friction the brake cannot
- *    reach; on a dry runway the brake, not the antiskid, is the limit),
- *    but not less than the friction obtained (wheel spin-up inertia);
- *  - friction utilisation: the same over mu_peak_available * load alone;
+ *    integral of mu_peak * load, over tyre-limited braking (the standard
+ *    friction utilisation, where the antiskid is what limits);
+ *  - friction utilisation: the same over all braking;
  *  - locked: after spin-up, main slip > locked_slip while ground speed >
  *    locked_min_speed_mps and the main wheel is loaded;
  *  - spin-up: the first time after main-gear touchdown that main slip < 0.2,
@@ -24,9 +26,12 @@
 
 typedef struct metrics {
     double friction_impulse_ns;  /* integral of main friction force while braking */
-    double available_impulse_ns; /* integral of min(mu_peak * N, brake_force_cap_n) while braking */
     double peak_impulse_ns;      /* integral of mu_peak * N while braking */
-    double brake_force_cap_n;    /* brake torque capacity / rolling radius, N */
+    double tyre_friction_ns;     /* integral of main friction force, tyre-limited braking */
+    double tyre_peak_ns;         /* integral of mu_peak * N, tyre-limited braking */
+    double braking_time_s;
+    double tyre_limited_time_s;
+    const plant_params_t *plant; /* brake ceiling (brake_static_torque_nm) */
     double locked_time_s;
     double max_slip_after_spinup;
     int spun_up;
@@ -39,8 +44,8 @@ typedef struct metrics {
     double td_pitch_rad;
 } metrics_t;
 
-/* Zeroed metrics for a run whose brake reaches at most brake_force_cap_n. */
-void metrics_init(metrics_t *m, double brake_force_cap_n);
+/* Zeroed metrics for a run of plant p (kept by pointer for the brake ceiling). */
+void metrics_init(metrics_t *m, const plant_params_t *p);
 
 /* Account one plant step of length dt_s that went from *before to *after
  * with diagnostics *aux, under pedal demand pedal (0..1). */
@@ -48,7 +53,8 @@ void metrics_step(metrics_t *m, const sim_config_t *cfg, const plant_state_t *be
                   const plant_state_t *after, const plant_aux_t *aux, double pedal,
                   double dt_s);
 
-/* Antiskid efficiency, 0 when there was no braking. */
+/* Antiskid efficiency (tyre-limited friction utilisation), 0 when there was
+ * no tyre-limited braking. */
 double metrics_efficiency(const metrics_t *m);
 
 /* Braking friction over mu_peak * load alone (0 before any braking). */

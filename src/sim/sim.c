@@ -247,7 +247,7 @@ static int setup(sim_run_ctx_t *c, const scenario_t *sc, char *err, size_t len)
     c->first_fault_t = -1.0;
     c->first_inop_t = -1.0;
     c->annunciated_t = -1.0;
-    metrics_init(&c->met, sc->plant.brake.torque_capacity_nm / sc->plant.main_wheel.radius_m);
+    metrics_init(&c->met, &sc->plant);
     return SIM_OK;
 }
 
@@ -263,6 +263,9 @@ static void summarise(const sim_run_ctx_t *c, int stopped, double stop_x, double
     out->ideal_stop_distance_m = sc->abs_unit == SIM_ABS_IDEAL ? out->stop_distance_m : NAN;
     out->antiskid_efficiency = metrics_efficiency(m);
     out->friction_utilisation = metrics_friction_utilisation(m);
+    out->braking_time_s = m->braking_time_s;
+    out->tyre_limited_time_s = m->tyre_limited_time_s;
+    out->torque_limited_time_s = m->braking_time_s - m->tyre_limited_time_s;
     out->max_slip_after_spinup = m->max_slip_after_spinup;
     out->locked_wheel_time_s = m->locked_time_s;
     out->wheels_locked = m->locked_time_s > sc->sim.locked_min_time_s;

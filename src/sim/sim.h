@@ -86,8 +86,11 @@ typedef struct sim_summary {
     double stop_distance_m;        /* main-gear touchdown to stop (or to the end of the run) */
     double stop_time_s;            /* main-gear touchdown to stop (or to the end of the run) */
     double ideal_stop_distance_m;  /* same scenario with SIM_ABS_IDEAL */
-    double antiskid_efficiency;    /* friction used / friction obtainable (peak mu, brake capacity), while braking */
-    double friction_utilisation;   /* friction used / mu_peak * load, while braking (brake limit ignored) */
+    double antiskid_efficiency;    /* friction used / mu_peak * load, while tyre-limited braking (metrics.h) */
+    double friction_utilisation;   /* friction used / mu_peak * load, over all braking */
+    double braking_time_s;         /* pedal demand, wheel loaded, above locked_min_speed_mps */
+    double tyre_limited_time_s;    /* braking with the brake able to exceed the peak friction */
+    double torque_limited_time_s;  /* braking with the brake below the peak friction */
     double max_slip_after_spinup;  /* largest main slip after first spin-up (slip < 0.2 once) */
     double locked_wheel_time_s;    /* time with slip > locked_slip above locked_min_speed_mps */
     int wheels_locked;             /* 1 = locked_wheel_time_s > locked_min_time_s */

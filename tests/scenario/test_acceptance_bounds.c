@@ -4,8 +4,9 @@
  * scenario, with bounds tight enough to catch a 2 % regression:
  *  - stop distance / ideal stop distance <= the measured ratio + 0.015
  *    (a 2 % longer stop adds about 0.021 at these ratios);
- *  - friction utilisation (braking friction over mu_peak x load, while
- *    braking) >= the measured value - 0.015, where the unit modulates;
+ *  - antiskid efficiency (braking friction over mu_peak x load, over the
+ *    tyre-limited braking where the antiskid is the limit, metrics.h) >= the
+ *    measured value - 0.015, where the unit modulates;
  *  - locked-wheel time (slip > 0.9 above 5 m/s) <= 0.1 s, the SR-05 lock
  *    definition, except where the scenario is a known exception (below);
  *  - a scenario marked so must pass through 3E (locked wheel) and release:
@@ -26,28 +27,28 @@
 typedef struct bound {
     const char *scenario;   /* scenarios/<name>.ini, abs_unit = on */
     double ratio_max;       /* stop distance / ideal; measured + 0.015 */
-    double util_min;        /* friction utilisation; measured - 0.015 (0: not bounded) */
+    double util_min;        /* antiskid efficiency; measured - 0.015 (0: not bounded) */
     double locked_max_s;    /* locked-wheel time */
     int needs_3e;           /* 1: the run must pass through 3E */
 } bound_t;
 
 /* measured ratio, utilisation and locked time in the comment of each row */
 static const bound_t BOUNDS[] = {
-    {"dry_on", 1.057, 0.861, 0.1, 0},                /* 1.042, 0.876, 0 */
-    {"damp_on", 1.048, 0.942, 0.1, 0},               /* 1.033, 0.957, 0 */
-    {"wet_on", 1.041, 0.952, 0.1, 0},                /* 1.026, 0.967, 0 */
-    {"snow_on", 1.063, 0.928, 0.1, 0},               /* 1.048, 0.943, 0 */
-    {"wetspeed_on", 1.057, 0.938, 0.1, 0},           /* 1.042, 0.953, 0 */
-    {"pedals_on", 1.043, 0.952, 0.1, 0},             /* 1.028, 0.967, 0 */
-    {"fault_pressure_sat_on", 1.043, 0.952, 0.1, 0}, /* 1.028, 0.967, 0 */
-    {"fault_nose_sensor_on", 1.043, 0.915, 0.1, 0},  /* 1.028, 0.930, 0.048 */
+    {"dry_on", 1.038, 0.924, 0.1, 0},                /* 1.023, 0.940, 0.000 */
+    {"damp_on", 1.048, 0.947, 0.1, 0},               /* 1.032, 0.962, 0.000 */
+    {"wet_on", 1.041, 0.954, 0.1, 0},                /* 1.026, 0.969, 0.000 */
+    {"snow_on", 1.063, 0.928, 0.1, 0},               /* 1.048, 0.944, 0.000 */
+    {"wetspeed_on", 1.057, 0.938, 0.1, 0},           /* 1.041, 0.953, 0.000 */
+    {"pedals_on", 1.044, 0.952, 0.1, 0},             /* 1.028, 0.967, 0.000 */
+    {"fault_pressure_sat_on", 1.042, 0.954, 0.1, 0}, /* 1.027, 0.969, 0.000 */
+    {"fault_nose_sensor_on", 1.043, 0.917, 0.1, 0},  /* 1.027, 0.932, 0.048 */
     /* the mu 0.05 patch: the wheel locks for 0.17 s at about 56 m/s before
      * 3E releases it. SR-05 ("no wheel lock in closed loop on any runway")
      * is not met here: an open item (spec/requirements.md), bounded so that
      * it cannot get worse unnoticed */
-    {"hydroplane_on", 1.064, 0.920, 0.2, 1},         /* 1.049, 0.935, 0.170 */
+    {"hydroplane_on", 1.064, 0.925, 0.2, 1},         /* 1.048, 0.940, 0.170 */
     /* manual braking after the crew switches antiskid off: locks by design */
-    {"fault_switch_off_on", 1.204, 0.0, 1e9, 0},     /* 1.189, 0.755, 19.2 */
+    {"fault_switch_off_on", 1.203, 0.000, 1e9, 0},     /* 1.188, 0.757, 19.218 */
 };
 
 static void check_bound(const bound_t *b)
@@ -66,8 +67,8 @@ static void check_bound(const bound_t *b)
         fail_msg("%s: stop %.1f m / ideal %.1f m = %.4f > %.3f", b->scenario, on.stop_distance_m,
                  ideal.stop_distance_m, ratio, b->ratio_max);
     }
-    if (b->util_min > 0.0 && on.friction_utilisation < b->util_min) {
-        fail_msg("%s: friction utilisation %.4f < %.3f", b->scenario, on.friction_utilisation,
+    if (b->util_min > 0.0 && on.antiskid_efficiency < b->util_min) {
+        fail_msg("%s: antiskid efficiency %.4f < %.3f", b->scenario, on.antiskid_efficiency,
                  b->util_min);
     }
     if (on.locked_wheel_time_s > b->locked_max_s) {
@@ -97,7 +98,7 @@ static void test_acceptance_bound_rejects_abs_off(void **state)
     test_run_scenario_as("scenarios/wet_on.ini", SIM_ABS_OFF, &off);
     test_run_scenario_as("scenarios/wet_on.ini", SIM_ABS_IDEAL, &ideal);
     assert_true(off.stop_distance_m / ideal.stop_distance_m > BOUNDS[2].ratio_max);
-    assert_true(off.friction_utilisation < BOUNDS[2].util_min);
+    assert_true(off.antiskid_efficiency < BOUNDS[2].util_min);
     assert_true(off.locked_wheel_time_s > BOUNDS[2].locked_max_s);
 }
 

@@ -12,6 +12,7 @@
 #include <cmocka.h>
 #include <math.h>
 
+#include "brake_limit.h"
 #include "sim.h"
 
 static const double runways[4] = {0.8, 0.6, 0.4, 0.2};
@@ -91,8 +92,9 @@ static int watch_slip(const sim_trace_row_t *r, void *ctx)
     return 0;
 }
 
-/* The oracle is the physical limit: wherever the brake is not at its torque
- * capacity it holds the slip at the peak of the true curve. */
+/* The oracle is the physical limit: wherever the brake is not at its
+ * ceiling (the plant's brake at supply pressure) it holds the slip at the
+ * peak of the true curve. */
 static void test_ideal_holds_slip_at_the_curve_peak(void **state)
 {
     (void)state;
@@ -102,7 +104,10 @@ static void test_ideal_holds_slip_at_the_curve_peak(void **state)
         sc.abs_unit = SIM_ABS_IDEAL;
         sc.sim.trace_decimation = 1;
         plant_params_set_runway(&sc.plant, runways[k]);
-        slip_watch_t w = {sc.plant.friction.slip_peak, sc.plant.brake.torque_capacity_nm, 0.0, 0};
+        /* the oracle's ceiling: the plant's brake at supply pressure */
+        slip_watch_t w = {sc.plant.friction.slip_peak,
+                          brake_static_torque_nm(&sc.plant, sc.plant.hydraulics.supply_pressure_pa),
+                          0.0, 0};
         sim_summary_t s;
         char err[256];
         assert_int_equal(sim_run_single(&sc, watch_slip, &w, &s, err, sizeof err), SIM_OK);
