@@ -7,6 +7,28 @@
 #include "cli.h"
 #include "json_writer.h"
 #include "summary_json.h"
+#include "sys_monitor.h"
+
+/* "ok", or the requirements the run violated ("SR-05,SYS-02"), into buf. */
+static const char *run_status(const sim_summary_t *s, char *buf, size_t len)
+{
+    if (s->violations == 0u) {
+        return "ok";
+    }
+    size_t used = 0;
+    buf[0] = '\0';
+    for (int k = 0; sys_monitor_id(k) != NULL; k++) {
+        if ((s->violations & (1u << k)) == 0u) {
+            continue;
+        }
+        int n = snprintf(buf + used, len - used, "%s%s", used > 0 ? "," : "", sys_monitor_id(k));
+        if (n < 0 || (size_t)n >= len - used) {
+            break;
+        }
+        used += (size_t)n;
+    }
+    return buf;
+}
 
 static const char *status_text(int status)
 {
@@ -27,6 +49,7 @@ int campaign_print_table(FILE *fp, const campaign_entry_t *e, size_t n)
     for (size_t i = 0; i < n; i++) {
         const sim_summary_t *s = &e[i].result.summary;
         const scenario_file_t *f = &e[i].file;
+        char viol[96];
         if (e[i].result.status != CLI_EXIT_OK) {
             rc = fprintf(fp, "%-24s %-5s %6.2f %9s %9s %7s %6s %6s %7s %9s %s\n", f->name,
                          summary_abs_unit_name(f->sc.abs_unit), f->sc.plant.friction.mu_max_peak,
@@ -38,7 +61,7 @@ int campaign_print_table(FILE *fp, const campaign_entry_t *e, size_t n)
                      f->name, summary_abs_unit_name(s->abs_unit), s->runway_mu_max,
                      s->stop_distance_m, s->ideal_stop_distance_m, s->stop_time_s,
                      s->antiskid_efficiency, s->max_slip_after_spinup, s->locked_wheel_time_s,
-                     s->peak_pressure_pa / 1e6, status_text(e[i].result.status),
+                     s->peak_pressure_pa / 1e6, run_status(s, viol, sizeof viol),
                      s->stopped ? "" : " (not stopped)");
         bad |= rc < 0;
     }
@@ -163,8 +186,10 @@ static int csv_row(FILE *fp, const campaign_entry_t *e)
     int rc = csv_text(fp, e->file.name);
     rc |= fputc(',', fp) == EOF;
     rc |= csv_text(fp, e->file.group);
+    char viol[96];
     rc |= fprintf(fp, ",%s,%s,%d", summary_abs_unit_name(e->file.sc.abs_unit),
-                  status_text(e->result.status), ok ? s->stopped : 0) < 0;
+                  ok ? run_status(s, viol, sizeof viol) : status_text(e->result.status),
+                  ok ? s->stopped : 0) < 0;
     rc |= csv_num(fp, e->file.sc.plant.friction.mu_max_peak);
     rc |= csv_num(fp, ok ? s->stop_distance_m : nan_or);
     rc |= csv_num(fp, ok ? s->stop_time_s : nan_or);

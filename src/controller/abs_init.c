@@ -21,10 +21,11 @@ static const char *const abs_param_texts[ABS_PARAM_COUNT] = {
     "slip_enter 0.01..0.5 and slip_exit below it",
     "drop_ratio 0..0.999, reapply_ratio 0..1, hold 0..1 s, rates 100 kPa/s..10 GPa/s "
     "with apply >= reapply",
-    "sensor quantization too coarse for the detectors: need 2 x (deceleration of one wheel "
-    "pulse over the window) < decel_enter - decel_exit, and the windowed speed of one pulse "
-    "<= lock_enter_ratio x lock_min_speed / 4 and <= spinup_speed / 4 (raise the control "
-    "period, window_periods or the sensor teeth, or widen the thresholds)",
+    "sensor quantization too coarse for the detectors: need 4 x (deceleration of one wheel "
+    "pulse over the window) <= decel_enter and 2 x it < decel_enter - decel_exit, the windowed "
+    "speed of one pulse <= lock_enter_ratio x lock_min_speed / 4 and <= spinup_speed / 4, and "
+    "window_periods x period <= 40 ms (change the control period, window_periods or the "
+    "sensor teeth, or widen the thresholds)",
 };
 
 const char *abs_param_error_text(int code)
@@ -246,14 +247,16 @@ static int scaling_fits(uint64_t n, uint64_t wmax, uint64_t nmax, uint64_t wscal
     requires dk <= 2147483647;
     assigns \nothing;
     ensures 0 <= \result <= 1;
-    ensures \result == 1 <==> abs_quant_vals(dk, wscale, nscale, p);
+    ensures \result == 1 <==> abs_quant_ok(dk, wscale, nscale, p);
 */
 static int quant_fits(const abs_params_t *p, uint64_t wscale, uint64_t nscale, uint64_t dk)
 {
     const uint64_t lock_speed = (uint64_t)p->lock_enter_ratio_q10 * p->lock_min_speed_mmps;
-    if (2u * dk >= (uint64_t)p->decel_enter_mmps2 - p->decel_exit_mmps2 ||
+    if (4u * dk > p->decel_enter_mmps2 ||
+        2u * dk >= (uint64_t)p->decel_enter_mmps2 - p->decel_exit_mmps2 ||
         16u * wscale > lock_speed || 16u * nscale > lock_speed ||
-        wscale > 64u * (uint64_t)p->spinup_speed_mmps) {
+        wscale > 64u * (uint64_t)p->spinup_speed_mmps ||
+        (uint32_t)p->window_periods * p->io.period_us > 40000u) {
         return 0;
     }
     return 1;
@@ -304,7 +307,7 @@ static uint32_t ramp_per_period(uint32_t decel_mmps2, uint32_t t_us)
             s->nose_dead_periods, s->wheel_dead_periods;
     ensures \result == ABS_PARAM_OK || \result == ABS_PARAM_SCALING || \result == ABS_PARAM_QUANT;
     ensures \result == ABS_PARAM_OK ==>
-              abs_quant_vals(s->wheel_decel_k, s->wheel_scale_q8, s->nose_scale_q8, p);
+              abs_quant_ok_old(s->wheel_decel_k, s->wheel_scale_q8, s->nose_scale_q8, p);
     ensures \result == ABS_PARAM_OK ==> 1 <= s->wheel_dead_periods <= 20000;
     ensures \result == ABS_PARAM_OK ==> abs_scaling_ok(s) && abs_rates_ok(s);
     ensures \result == ABS_PARAM_OK ==> 1 <= s->ref_fault_ramp_mmps <= s->ref_ramp_mmps &&
@@ -325,6 +328,7 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
     if (scaling_fits(n, wmax, nmax, wscale, nscale, dk) == 0) {
         return ABS_PARAM_SCALING;
     }
+    const int quant_ok = quant_fits(p, wscale, nscale, dk);
     //@ assert n * wmax <= 32 * 4096 && n * nmax <= 32 * 4096;
     const uint64_t wsum = n * wmax;
     const uint64_t nsum = n * nmax;
@@ -375,9 +379,9 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
                s->apply_q8 == apply; */
     /*@ assert stored_nose: s->ref_fault_ramp_mmps == fault_ramp &&
                s->nose_dead_periods == nose_dead && s->wheel_dead_periods == wheel_dead; */
-    /* checked after the stores so that a refused set still shows the
+    /* refused after the stores so that a refused set still shows the
      * derived steps it was refused for (the host names them in its message) */
-    if (quant_fits(p, wscale, nscale, dk) == 0) {
+    if (quant_ok == 0) {
         return ABS_PARAM_QUANT;
     }
     return ABS_PARAM_OK;

@@ -160,7 +160,7 @@ typedef struct abs_decision {
      ((d)->wow == 0 ==> (d)->spun_up == 0))
 
 /* skid now (4E/5E flag set) and in the last period, as 0/1 terms */
-#define abs_skid_of(decel, slip) ((decel) == 1 || (slip) == 1 ? 1 : 0)
+#define abs_skid_of(decel, slip) ((decel) != 0 || (slip) != 0 ? 1 : 0)
 
 #define abs_recovery_ok(d, hold_periods)                                                  \
     ((d)->onset_dac <= ABS_DAC_MAX && (d)->recovering <= 1 && (d)->hold_left <= (hold_periods))
@@ -179,6 +179,33 @@ typedef struct abs_decision {
  * step goals they prove in a second without them. The rules abs_step states
  * itself (lock, skid flags, SR-15, reference) stay plain ensures. */
 
+/* Sum of the ring counts of ages from .. to - 1 (age 1 is the newest stored
+ * count, in slot head). On its own so that the loop and the recursive sum
+ * it computes (abs_ring_sum) stay out of measure_speeds' other goals. [SR-16] */
+/*@ requires \valid_read(ring + (0 .. ABS_RING_SIZE - 1)) && head < ABS_RING_SIZE;
+    requires 1 <= from <= to <= ABS_RING_SIZE && max <= 4096;
+    requires \forall integer j; 0 <= j < ABS_RING_SIZE ==> 0 <= ring[j] <= max;
+    assigns \nothing;
+    ensures SR_16_ring_sum: \result == abs_ring_sum(ring, head, from, to);
+    ensures \result <= (to - from) * max;
+*/
+static uint32_t ring_sum(const int16_t *ring, uint32_t head, uint32_t from, uint32_t to,
+                         uint32_t max)
+{
+    (void)max; /* only states the bound the contract needs */
+    uint32_t sum = 0u;
+    /*@ loop invariant from <= a <= to;
+        loop invariant sum == abs_ring_sum(ring, head, from, a);
+        loop invariant sum <= (a - from) * max;
+        loop assigns a, sum;
+        loop variant to - a;
+    */
+    for (uint32_t a = from; a < to; a++) {
+        sum += (uint32_t)ring[(head + ABS_RING_SIZE + 1u - a) % ABS_RING_SIZE];
+    }
+    return sum;
+}
+
 /* Windowed speeds of this period: pulse sums over the last N periods (the
  * new counts and the N-1 newest in the ring) and the deceleration (their
  * difference to the N periods before). The ring is read, not written: the
@@ -190,45 +217,32 @@ typedef struct abs_decision {
     ensures abs_measure_ok(d, s->wheel_max_pulses, s->nose_max_pulses);
     ensures d->head == (s->head + 1) % ABS_RING_SIZE;
     ensures d->wheel_pulses == wheel_pulses && d->nose_pulses == nose_pulses;
-    check ensures SR_16_wheel_speed: d->wheel_mmps == (abs_wheel_window(s, wheel_pulses) * s->wheel_scale_q8) / 256;
-    check ensures SR_16_nose_speed: d->nose_mmps == (abs_nose_window(s, nose_pulses) * s->nose_scale_q8) / 256;
+    // the whole right-hand side at entry (\old): the stores into *d change
+    // the memory the logic function is applied to, and the provers cannot
+    // see that it never reads *d
+    check ensures SR_16_wheel_speed: d->wheel_mmps ==
+              \old(((wheel_pulses + abs_ring_sum(&s->wheel_ring[0], s->head, 1, s->window))
+                    * s->wheel_scale_q8) / 256);
+    check ensures SR_16_nose_speed: d->nose_mmps ==
+              \old(((nose_pulses + abs_ring_sum(&s->nose_ring[0], s->head, 1, s->window))
+                    * s->nose_scale_q8) / 256);
     check ensures SR_16_decel: d->decel_mmps2 ==
-              (abs_wheel_prev_window(s) - abs_wheel_window(s, wheel_pulses)) * s->wheel_decel_k;
+              \old((abs_ring_sum(&s->wheel_ring[0], s->head, s->window, 2 * s->window) -
+                    (wheel_pulses + abs_ring_sum(&s->wheel_ring[0], s->head, 1, s->window)))
+                   * s->wheel_decel_k);
 */
 static void measure_speeds(const abs_state_t *s, uint16_t wheel_pulses, uint16_t nose_pulses,
                            abs_decision_t *d)
 {
     const uint32_t last = s->head; /* slot of the newest count in the ring */
     const uint32_t n = s->window;
-    uint32_t wheel_new = wheel_pulses;
-    uint32_t nose_new = nose_pulses;
-    /*@ loop invariant 1 <= i <= n;
-        loop invariant wheel_new <= i * s->wheel_max_pulses && wheel_new <= i * 4096;
-        loop invariant nose_new <= i * s->nose_max_pulses && nose_new <= i * 4096;
-        loop invariant wheel_new == wheel_pulses + abs_wheel_sum(s, 1, i);
-        loop invariant nose_new == nose_pulses + abs_nose_sum(s, 1, i);
-        loop assigns i, wheel_new, nose_new;
-        loop variant n - i;
-    */
-    for (uint32_t i = 1u; i < n; i++) {
-        /* age i: i - 1 slots behind the newest stored count */
-        const uint32_t k = (last + ABS_RING_SIZE + 1u - i) % ABS_RING_SIZE;
-        wheel_new += (uint32_t)s->wheel_ring[k];
-        nose_new += (uint32_t)s->nose_ring[k];
-    }
-    uint32_t wheel_old = 0u;
-    /*@ loop invariant 0 <= i <= n;
-        loop invariant wheel_old <= i * s->wheel_max_pulses && wheel_old <= i * 4096;
-        loop invariant wheel_old == abs_wheel_sum(s, n, n + i);
-        loop assigns i, wheel_old;
-        loop variant n - i;
-    */
-    for (uint32_t i = 0u; i < n; i++) {
-        /* age n + i <= 2N - 1 < ABS_RING_SIZE */
-        const uint32_t k = (last + ABS_RING_SIZE + 1u - n - i) % ABS_RING_SIZE;
-        wheel_old += (uint32_t)s->wheel_ring[k];
-    }
-    //@ assert s->wheel_sum_max == n * s->wheel_max_pulses && s->nose_sum_max == n * s->nose_max_pulses;
+    const uint32_t wmax = s->wheel_max_pulses;
+    const uint32_t nmax = s->nose_max_pulses;
+    /* ages 1 .. N-1 with this period's count; ages N .. 2N-1 <= 63 before */
+    const uint32_t wheel_new = wheel_pulses + ring_sum(s->wheel_ring, last, 1u, n, wmax);
+    const uint32_t nose_new = nose_pulses + ring_sum(s->nose_ring, last, 1u, n, nmax);
+    const uint32_t wheel_old = ring_sum(s->wheel_ring, last, n, 2u * n, wmax);
+    //@ assert s->wheel_sum_max == n * wmax && s->nose_sum_max == n * nmax;
     //@ assert wheel_new <= s->wheel_sum_max && wheel_old <= s->wheel_sum_max;
     //@ assert nose_new <= s->nose_sum_max;
     d->head = (uint16_t)((last + 1u) % ABS_RING_SIZE);
@@ -771,12 +785,14 @@ static void store_counts(abs_state_t *s, uint16_t head, uint16_t wheel, uint16_t
     s->nose_ring[head] = (int16_t)nose;
 }
 
-/* Writes the period's values back into the state and the output frame: the
- * one place where the step stores (the new counts into ring slot d->head,
- * then the scalars). Its postconditions restate what it wrote, at entry
- * values of the records (\old), which is what abs_step's proof composes. */
-/*@ requires \valid(s) && \valid(out) && \valid_read(d) && \valid_read(v);
-    requires \separated(s, out, d, v);
+/* Writes the period's values back into the state: the one place where the
+ * step stores the estimates, flags and command (the new counts into ring
+ * slot d->head, then the scalars); the monitors' counters and the output
+ * frame follow in store_monitors (one function with all the stores left
+ * its frame goals at the prover timeout under load). Its postconditions
+ * restate what it wrote, at entry values of the record (\old), which is
+ * what abs_step's proof composes. */
+/*@ requires \valid(s) && \valid_read(d) && \separated(s, d);
     requires abs_state_ok(s);
     requires abs_decision_ok(d, s->wheel_max_pulses, s->nose_max_pulses, s->hold_periods,
                              s->nose_dead_periods, s->wheel_dead_periods);
@@ -784,28 +800,17 @@ static void store_counts(abs_state_t *s, uint16_t head, uint16_t wheel, uint16_t
             s->wheel_mmps, s->nose_mmps, s->decel_mmps2,
             s->ref_mmps, s->since_wow, s->wow, s->spun_up, s->modulating, s->lock_flag,
             s->decel_flag, s->slip_flag, s->onset_dac, s->recovering, s->hold_left,
-            s->reapply_target_dac, s->cmd_q8, s->situation, s->nose_quiet, s->nose_dead,
-            s->wheel_bad, s->wheel_dead, *out;
+            s->reapply_target_dac, s->cmd_q8, s->situation;
     // abs_state_ok(s), part by part (one goal for all of it timed out)
     ensures s->initialized == 1 && abs_scaling_ok(s) && abs_rates_ok(s);
     ensures abs_ring_ok(s);
-    ensures abs_speeds_ok(s) && abs_nose_ok(s);
-    ensures abs_wheel_ok(s);
+    ensures abs_speeds_ok(s) && abs_nose_ok(s) && abs_wheel_ok(s);
     ensures s->head < ABS_RING_SIZE && s->last_wheel_pulses <= s->wheel_max_pulses &&
             s->cmd_q8 <= ABS_CMD_Q8_MAX && s->onset_dac <= ABS_DAC_MAX &&
             s->reapply_target_dac <= ABS_DAC_MAX && s->hold_left <= s->hold_periods;
     ensures s->wow <= 1 && s->spun_up <= 1 && s->decel_flag <= 1 && s->slip_flag <= 1 &&
             s->lock_flag <= 1 && s->recovering <= 1 && s->modulating <= 1 &&
             1 <= s->situation <= 10;
-    ensures s->wheel_max_pulses == \old(s->wheel_max_pulses) &&
-            s->nose_max_pulses == \old(s->nose_max_pulses) &&
-            s->hold_periods == \old(s->hold_periods) &&
-            s->reapply_q8 == \old(s->reapply_q8) && s->apply_q8 == \old(s->apply_q8) &&
-            s->nose_dead_periods == \old(s->nose_dead_periods) &&
-            s->wheel_dead_periods == \old(s->wheel_dead_periods) &&
-            s->ref_fault_ramp_mmps == \old(s->ref_fault_ramp_mmps);
-    ensures s->nose_quiet == \old(d->nose_quiet) && s->nose_dead == \old(d->nose_dead);
-    ensures s->wheel_bad == \old(d->wheel_bad) && s->wheel_dead == \old(d->wheel_dead);
     ensures s->nose_mmps == \old(d->nose_mmps) && s->wow == \old(d->wow) &&
             s->spun_up == \old(d->spun_up) && s->since_wow == \old(d->since_wow) &&
             s->onset_dac == \old(d->onset_dac) && s->recovering == \old(d->recovering);
@@ -815,17 +820,11 @@ static void store_counts(abs_state_t *s, uint16_t head, uint16_t wheel, uint16_t
             s->slip_flag == \old(d->slip_flag) && s->hold_left == \old(d->hold_left) &&
             s->reapply_target_dac == \old(d->reapply_target_dac) &&
             s->cmd_q8 == \old(d->cmd_q8) && s->situation == \old(d->situation);
-    ensures out->valve_dac == \old(d->cmd_q8) / 256 && out->situation == \old(d->situation) &&
-            out->faults == \old(d->faults) &&
-            out->antiskid_inop ==
-              (\old(v->armed) == 0 || \old(v->wheel_valid) == 0 || \old(d->wheel_dead) == 1 ? 1 : 0);
 */
-static void store_state(abs_state_t *s, abs_output_t *out, const abs_decision_t *d,
-                        const abs_inputs_t *v)
+static void store_state(abs_state_t *s, const abs_decision_t *d)
 {
-    /* read both records whole before the first store: no aliasing argument */
+    /* read the record whole before the first store: no aliasing argument */
     const abs_decision_t n = *d;
-    const abs_inputs_t in = *v;
     store_counts(s, n.head, n.wheel_pulses, n.nose_pulses);
     s->head = n.head;
     /* a bad count arrives here as the last good one (validate_inputs) */
@@ -847,6 +846,34 @@ static void store_state(abs_state_t *s, abs_output_t *out, const abs_decision_t 
     s->reapply_target_dac = n.reapply_target_dac;
     s->cmd_q8 = n.cmd_q8;
     s->situation = n.situation;
+    /* the invariant part by part: one small goal each instead of one large one */
+    //@ assert abs_scaling_ok(s) && abs_rates_ok(s);
+    //@ assert abs_ring_ok(s);
+    //@ assert abs_speeds_ok(s) && abs_nose_ok(s) && abs_wheel_ok(s);
+}
+
+/* The sensor monitors' counters (SR-14, SR-15) into the state, and the
+ * output frame: command, situation, fault and annunciation discretes. */
+/*@ requires \valid(s) && \valid(out) && \valid_read(d) && \valid_read(v);
+    requires \separated(s, out, d, v);
+    requires 1 <= s->ref_fault_ramp_mmps <= s->ref_ramp_mmps;
+    requires 1 <= s->nose_dead_periods <= 20000 && 1 <= s->wheel_dead_periods <= 20000;
+    requires abs_nose_mon_ok(d, s->nose_dead_periods) && abs_wheel_mon_ok(d, s->wheel_dead_periods);
+    assigns s->nose_quiet, s->nose_dead, s->wheel_bad, s->wheel_dead, *out;
+    ensures abs_nose_ok(s) && abs_wheel_ok(s);
+    ensures s->nose_quiet == \old(d->nose_quiet) && s->nose_dead == \old(d->nose_dead);
+    ensures s->wheel_bad == \old(d->wheel_bad) && s->wheel_dead == \old(d->wheel_dead);
+    ensures out->valve_dac == \old(d->cmd_q8) / 256 && out->situation == \old(d->situation) &&
+            out->faults == \old(d->faults) &&
+            out->antiskid_inop ==
+              (\old(v->armed) == 0 || \old(v->wheel_valid) == 0 || \old(d->wheel_dead) == 1 ? 1 : 0);
+*/
+static void store_monitors(abs_state_t *s, abs_output_t *out, const abs_decision_t *d,
+                           const abs_inputs_t *v)
+{
+    /* read both records whole before the first store: no aliasing argument */
+    const abs_decision_t n = *d;
+    const abs_inputs_t in = *v;
     s->nose_quiet = n.nose_quiet;
     s->nose_dead = n.nose_dead;
     s->wheel_bad = n.wheel_bad;
@@ -855,11 +882,6 @@ static void store_state(abs_state_t *s, abs_output_t *out, const abs_decision_t 
     out->situation = n.situation;
     out->faults = n.faults;
     out->antiskid_inop = (in.armed == 0u || in.wheel_valid == 0u || n.wheel_dead != 0u) ? 1u : 0u;
-    /* the invariant part by part: one small goal each instead of one large one */
-    //@ assert abs_scaling_ok(s) && abs_rates_ok(s);
-    //@ assert abs_ring_ok(s);
-    //@ assert abs_speeds_ok(s) && abs_nose_ok(s);
-    //@ assert abs_wheel_ok(s);
 }
 
 /* Every stage before store_state reads the state as it was at entry. */
@@ -875,5 +897,6 @@ void abs_step(abs_state_t *s, const abs_params_t *p, const abs_frame_t *in, abs_
     decide_mode(s, p, &v, &d);
     decide_recovery(s, &v, in->brake_pressure_adc, &d);
     decide_command(s, p, &v, &d);
-    store_state(s, out, &d, &v);
+    store_state(s, &d);
+    store_monitors(s, out, &d, &v);
 }

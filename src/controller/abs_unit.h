@@ -104,7 +104,7 @@ typedef struct abs_state {
     ensures SR_11_refuse_invalid: !\old(abs_params_ok(p)) ==> \result != ABS_PARAM_OK;
     ensures SR_11_valid_state: \result == ABS_PARAM_OK ==> abs_state_ok(s);
     ensures SR_11_refuse_coarse: \result == ABS_PARAM_OK ==>
-              abs_quant_vals(s->wheel_decel_k, s->wheel_scale_q8, s->nose_scale_q8, p);
+              abs_quant_ok_old(s->wheel_decel_k, s->wheel_scale_q8, s->nose_scale_q8, p);
     ensures \result == ABS_PARAM_OK ==> s->cmd_q8 == 0 && s->situation == ABS_SIT_AIRBORNE;
     ensures \result != ABS_PARAM_OK ==> s->initialized == 0;
 */

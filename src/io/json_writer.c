@@ -105,6 +105,19 @@ void json_key_string(json_writer_t *w, const char *key, const char *value)
     check(w, json_write_string(w->fp, value));
 }
 
+void json_key_string_list(json_writer_t *w, const char *key, const char *const *items, size_t n)
+{
+    member(w, key);
+    check(w, fputc('[', w->fp) == EOF ? -1 : 0);
+    for (size_t i = 0; i < n; i++) {
+        if (i > 0) {
+            check(w, fputs(", ", w->fp));
+        }
+        check(w, json_write_string(w->fp, items[i]));
+    }
+    check(w, fputc(']', w->fp) == EOF ? -1 : 0);
+}
+
 void json_key_double(json_writer_t *w, const char *key, double value)
 {
     member(w, key);

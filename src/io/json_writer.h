@@ -26,6 +26,8 @@ void json_key_string(json_writer_t *w, const char *key, const char *value);
 void json_key_double(json_writer_t *w, const char *key, double value);
 void json_key_int(json_writer_t *w, const char *key, long value);
 void json_key_bool(json_writer_t *w, const char *key, int value);
+/* "key": ["a", "b"] on one line (n may be 0: []). */
+void json_key_string_list(json_writer_t *w, const char *key, const char *const *items, size_t n);
 int json_ok(const json_writer_t *w); /* 1 if every write succeeded */
 
 /* Write s as a quoted, escaped JSON string. 0 ok, -1 on write error. */

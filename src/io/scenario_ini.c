@@ -109,19 +109,38 @@ static int check_with_models(const check_ctx_t *c, const scenario_t *sc)
         char msg[640];
         (void)snprintf(msg, sizeof msg,
                        "too coarse for the detectors with abs_unit = on: one wheel pulse over the "
-                       "window is %.1f m/s2 of deceleration (2 x that must be below [abs] "
-                       "decel_enter_mps2 - decel_exit_mps2 = %.1f m/s2) and %.3f m/s of wheel "
-                       "speed, %.3f m/s of nose speed (each at most [abs] lock_enter_ratio x "
-                       "lock_min_speed_mps / 4 = %.3f m/s and spinup_speed_mps / 4 = %.3f m/s); "
-                       "raise control_period_s, [abs] window_periods or [io] *_pulses_per_rev",
-                       (double)unit.wheel_decel_k * 1e-3,
+                       "window is %.1f m/s2 of deceleration (4 x that must be at most [abs] "
+                       "decel_enter_mps2 = %.1f m/s2, 2 x that below decel_enter_mps2 - "
+                       "decel_exit_mps2 = %.1f m/s2) and %.3f m/s of wheel speed, %.3f m/s of "
+                       "nose speed (each at most [abs] lock_enter_ratio x lock_min_speed_mps / 4 "
+                       "= %.3f m/s and spinup_speed_mps / 4 = %.3f m/s); the window spans %.1f ms "
+                       "(at most 40 ms); change control_period_s, [abs] window_periods or [io] "
+                       "*_pulses_per_rev",
+                       (double)unit.wheel_decel_k * 1e-3, (double)abs.decel_enter_mmps2 * 1e-3,
                        (double)(abs.decel_enter_mmps2 - abs.decel_exit_mmps2) * 1e-3,
                        (double)unit.wheel_scale_q8 / 256.0 * 1e-3,
                        (double)unit.nose_scale_q8 / 256.0 * 1e-3,
                        (double)abs.lock_enter_ratio_q10 / 1024.0 * (double)abs.lock_min_speed_mmps *
                            0.25e-3,
-                       (double)abs.spinup_speed_mmps * 0.25e-3);
-        return bad(c, "sim", "control_period_s", msg);
+                       (double)abs.spinup_speed_mmps * 0.25e-3,
+                       (double)abs.window_periods * (double)abs.io.period_us * 1e-3);
+        /* name the first of the keys involved that the file sets */
+        static const char *const keys[][2] = {
+            {"sim", "control_period_s"},     {"io", "wheel_pulses_per_rev"},
+            {"io", "nose_pulses_per_rev"},   {"abs", "window_periods"},
+            {"abs", "decel_enter_mps2"},     {"abs", "decel_exit_mps2"},
+            {"abs", "lock_enter_ratio"},     {"abs", "lock_min_speed_mps"},
+            {"abs", "spinup_speed_mps"},
+        };
+        size_t k = 0;
+        while (k + 1 < sizeof keys / sizeof keys[0] &&
+               ini_seen_line(c->seen, keys[k][0], keys[k][1]) <= 0) {
+            k++;
+        }
+        if (ini_seen_line(c->seen, keys[k][0], keys[k][1]) <= 0) {
+            k = 0; /* none set: the defaults' period */
+        }
+        return bad(c, keys[k][0], keys[k][1], msg);
     }
     if (arc != 0) {
         (void)snprintf(c->err, c->err_len, "%s: [abs]: parameters inconsistent: %s", c->path,

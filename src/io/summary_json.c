@@ -2,6 +2,7 @@
 #include "summary_json.h"
 
 #include "json_writer.h"
+#include "sys_monitor.h"
 
 const char *summary_abs_unit_name(sim_abs_kind_t kind)
 {
@@ -42,6 +43,11 @@ int summary_json_write(FILE *fp, const scenario_file_t *f, const char *source_pa
     json_key_double(&w, "ideal_stop_distance_m", s->ideal_stop_distance_m);
     json_key_double(&w, "antiskid_efficiency", s->antiskid_efficiency);
     json_key_double(&w, "friction_utilisation", s->friction_utilisation);
+    json_key_double(&w, "braking_time_s", s->braking_time_s);
+    json_key_double(&w, "tyre_limited_time_s", s->tyre_limited_time_s);
+    json_key_double(&w, "torque_limited_time_s", s->torque_limited_time_s);
+    json_key_double(&w, "torque_limited_share",
+                    s->braking_time_s > 0.0 ? s->torque_limited_time_s / s->braking_time_s : 0.0);
     json_key_double(&w, "max_slip_after_spinup", s->max_slip_after_spinup);
     json_key_double(&w, "locked_wheel_time_s", s->locked_wheel_time_s);
     json_key_bool(&w, "wheels_locked", s->wheels_locked);
@@ -58,6 +64,15 @@ int summary_json_write(FILE *fp, const scenario_file_t *f, const char *source_pa
         json_key_int(&w, key, s->situation_periods[k]);
     }
     json_object_end(&w);
+    const char *violated[32];
+    size_t nv = 0;
+    for (int k = 0; sys_monitor_id(k) != NULL && nv < 32; k++) {
+        if (s->violations & (1u << k)) {
+            violated[nv++] = sys_monitor_id(k);
+        }
+    }
+    /* closed-loop requirement monitors (src/sim/sys_monitor.h) */
+    json_key_string_list(&w, "violations", violated, nv);
     json_key_object_begin(&w, "annunciation");
     json_key_int(&w, "faults_seen", (long)s->faults_seen);
     json_key_double(&w, "first_fault_time_s", s->first_fault_time_s);

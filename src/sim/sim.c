@@ -14,6 +14,7 @@
 #include "metrics.h"
 #include "pedal.h"
 #include "range_check.h"
+#include "sys_monitor.h"
 
 /* Everything that changes during one run. */
 typedef struct sim_run_ctx {
@@ -31,6 +32,7 @@ typedef struct sim_run_ctx {
     long steps;
     uint32_t faults_seen;
     long situation_periods[11];
+    sys_monitor_t sys;
     double first_fault_t;
     double first_inop_t;
     double annunciated_t; /* first fault or inop at or after the fault onset */
@@ -216,7 +218,21 @@ static int plant_period(sim_run_ctx_t *c, char *err, size_t len)
         ++c->steps;
         metrics_step(&c->met, &sc->sim, &before, &c->plant, &c->aux, c->pedal, dt);
     }
+    const sys_sample_t smp = {c->plant.time_s,       c->plant.xdot_mps,
+                              c->plant.main_omega_radps * sc->plant.main_wheel.radius_m,
+                              c->aux.main_normal_n,  c->aux.mu_peak_available,
+                              c->pedal,              c->valve_cmd_pa,
+                              c->plant.brake_pressure_pa, c->out.faults,
+                              c->out.antiskid_inop};
+    sys_monitor_period(&c->sys, &smp);
     return SIM_OK;
+}
+
+/* The nominal system: the unit armed, no injected fault (what the run-level
+ * requirements SYS-01, SYS-09 and SR-05 in closed loop are stated for). */
+static int nominal_run(const scenario_t *sc)
+{
+    return sc->abs_unit == SIM_ABS_ON && sc->io.abs_switch && fault_onset(&sc->faults) < 0.0;
 }
 
 static int setup(sim_run_ctx_t *c, const scenario_t *sc, char *err, size_t len)
@@ -246,6 +262,7 @@ static int setup(sim_run_ctx_t *c, const scenario_t *sc, char *err, size_t len)
     hwio_init(&c->hw, &c->plant);
     c->first_fault_t = -1.0;
     c->first_inop_t = -1.0;
+    sys_monitor_init(&c->sys, sc->abs_unit != SIM_ABS_IDEAL);
     c->annunciated_t = -1.0;
     metrics_init(&c->met, &sc->plant);
     return SIM_OK;
@@ -284,6 +301,10 @@ static void summarise(const sim_run_ctx_t *c, int stopped, double stop_x, double
     out->fault_onset_time_s = fault_onset(&sc->faults);
     out->annunciation_latency_s =
         c->annunciated_t >= 0.0 ? c->annunciated_t - out->fault_onset_time_s : -1.0;
+    sys_monitor_t sys = c->sys;
+    sys_monitor_finish(&sys, nominal_run(sc), c->faults_seen, c->first_inop_t >= 0.0,
+                       out->wheels_locked);
+    out->violations = sys.violated;
     out->end_time_s = c->plant.time_s;
     out->plant_steps = c->steps;
 }
@@ -362,6 +383,8 @@ int sim_run(const scenario_t *sc, sim_trace_fn on_row, void *ctx, sim_summary_t 
     rc = sim_run_single(&ideal, NULL, NULL, &ref, err, err_len);
     if (rc == SIM_OK) {
         out->ideal_stop_distance_m = ref.stop_distance_m;
+        sys_monitor_stop_bound(&out->violations, nominal_run(sc), out->stopped,
+                               out->stop_distance_m, ref.stop_distance_m);
     }
     return rc;
 }

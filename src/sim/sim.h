@@ -104,6 +104,7 @@ typedef struct sim_summary {
     double nose_touchdown_time_s;  /* run time of nose-gear touchdown (-1 if never) */
     long situation_periods[11];    /* control periods spent in each situation code 0..10 */
     uint32_t faults_seen;          /* every ABS_FAULT_* bit the unit reported during the run */
+    uint32_t violations;           /* requirements violated in closed loop, bit k = sys_monitor_id(k) */
     double first_fault_time_s;     /* run time of the first nonzero fault word (-1 if never) */
     double first_inop_time_s;      /* run time antiskid_inop was first raised (-1 if never) */
     double fault_onset_time_s;     /* earliest injected fault ([faults] keys, -1 if none) */

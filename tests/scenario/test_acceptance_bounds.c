@@ -10,7 +10,9 @@
  *  - locked-wheel time (slip > 0.9 above 5 m/s) <= 0.1 s, the SR-05 lock
  *    definition, except where the scenario is a known exception (below);
  *  - a scenario marked so must pass through 3E (locked wheel) and release:
- *    3E periods counted, and the run still stops within its bound.
+ *    3E periods counted, and the run still stops within its bound;
+ *  - no closed-loop requirement violation (src/sim/sys_monitor.h) beyond
+ *    the row's listed exceptions.
  * The measured figures are those of `make run` (reports: build/campaign);
  * when a change moves one of them legitimately, update the row and state the
  * old and new figure in the commit.
@@ -22,6 +24,7 @@
 
 #include <cmocka.h>
 
+#include "sys_monitor.h"
 #include "test_scenarios.h"
 
 typedef struct bound {
@@ -30,25 +33,28 @@ typedef struct bound {
     double util_min;        /* antiskid efficiency; measured - 0.015 (0: not bounded) */
     double locked_max_s;    /* locked-wheel time */
     int needs_3e;           /* 1: the run must pass through 3E */
+    uint32_t allowed;       /* closed-loop violations accepted (sys_monitor bits), 0: none */
 } bound_t;
+
+#define SR05 (1u << SYS_MON_BIT_SR_05)
 
 /* measured ratio, utilisation and locked time in the comment of each row */
 static const bound_t BOUNDS[] = {
-    {"dry_on", 1.038, 0.924, 0.1, 0},                /* 1.023, 0.940, 0.000 */
-    {"damp_on", 1.048, 0.947, 0.1, 0},               /* 1.032, 0.962, 0.000 */
-    {"wet_on", 1.041, 0.954, 0.1, 0},                /* 1.026, 0.969, 0.000 */
-    {"snow_on", 1.063, 0.928, 0.1, 0},               /* 1.048, 0.944, 0.000 */
-    {"wetspeed_on", 1.057, 0.938, 0.1, 0},           /* 1.041, 0.953, 0.000 */
-    {"pedals_on", 1.044, 0.952, 0.1, 0},             /* 1.028, 0.967, 0.000 */
-    {"fault_pressure_sat_on", 1.042, 0.954, 0.1, 0}, /* 1.027, 0.969, 0.000 */
-    {"fault_nose_sensor_on", 1.043, 0.917, 0.1, 0},  /* 1.027, 0.932, 0.048 */
+    {"dry_on", 1.038, 0.924, 0.1, 0, 0},                /* 1.023, 0.940, 0.000 */
+    {"damp_on", 1.048, 0.947, 0.1, 0, 0},               /* 1.032, 0.962, 0.000 */
+    {"wet_on", 1.041, 0.954, 0.1, 0, 0},                /* 1.026, 0.969, 0.000 */
+    {"snow_on", 1.063, 0.928, 0.1, 0, 0},               /* 1.048, 0.944, 0.000 */
+    {"wetspeed_on", 1.057, 0.938, 0.1, 0, 0},           /* 1.041, 0.953, 0.000 */
+    {"pedals_on", 1.044, 0.952, 0.1, 0, 0},             /* 1.028, 0.967, 0.000 */
+    {"fault_pressure_sat_on", 1.042, 0.954, 0.1, 0, 0}, /* 1.027, 0.969, 0.000 */
+    {"fault_nose_sensor_on", 1.043, 0.917, 0.1, 0, 0},  /* 1.027, 0.932, 0.048 */
     /* the mu 0.05 patch: the wheel locks for 0.17 s at about 56 m/s before
      * 3E releases it. SR-05 ("no wheel lock in closed loop on any runway")
      * is not met here: an open item (spec/requirements.md), bounded so that
      * it cannot get worse unnoticed */
-    {"hydroplane_on", 1.064, 0.925, 0.2, 1},         /* 1.048, 0.940, 0.170 */
+    {"hydroplane_on", 1.064, 0.925, 0.2, 1, SR05},         /* 1.048, 0.940, 0.170 */
     /* manual braking after the crew switches antiskid off: locks by design */
-    {"fault_switch_off_on", 1.203, 0.000, 1e9, 0},     /* 1.188, 0.757, 19.218 */
+    {"fault_switch_off_on", 1.203, 0.000, 1e9, 0, 0},     /* 1.188, 0.757, 19.218 */
 };
 
 static void check_bound(const bound_t *b)
@@ -74,6 +80,11 @@ static void check_bound(const bound_t *b)
     if (on.locked_wheel_time_s > b->locked_max_s) {
         fail_msg("%s: locked %.3f s > %.3f s", b->scenario, on.locked_wheel_time_s,
                  b->locked_max_s);
+    }
+    /* the closed-loop requirement monitors (SYS-02/05/06/09, SR-05) */
+    if ((on.violations & ~b->allowed) != 0u) {
+        fail_msg("%s: requirement violations 0x%x (allowed 0x%x)", b->scenario, on.violations,
+                 b->allowed);
     }
     if (b->needs_3e && on.situation_periods[3] == 0) {
         fail_msg("%s: never in 3E", b->scenario);

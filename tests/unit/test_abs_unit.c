@@ -146,7 +146,11 @@ static void e_wheel_edges_ok(abs_params_t *p) { p->wheel_dead_ms = 500u; p->whee
 static void e_wheel_edges_ok2(abs_params_t *p) { p->wheel_dead_ms = 10000u; p->wheel_over_ratio_q10 = 1100u; p->low_speed_mmps = 30000u; }
 /* SR-11 quantization: each relation of abs_quant_vals broken alone */
 static void e_quant_decel(abs_params_t *p) { p->io.period_us = 1000u; } /* 2 x 13.4 m/s2 >= 25 m/s2 band */
-static void e_quant_decel_ok(abs_params_t *p) { p->io.period_us = 1500u; } /* 2 x 6.0 m/s2 < 25 m/s2 */
+static void e_quant_decel_ok(abs_params_t *p) { p->io.period_us = 1500u; } /* 4 x 6.0 m/s2 <= 40 m/s2 */
+static void e_quant_decel4(abs_params_t *p) { p->io.period_us = 1100u; } /* 4 x 11.1 > 40, 2 x 11.1 < 25 */
+static void e_quant_band(abs_params_t *p) { p->decel_exit_mmps2 = 35000u; } /* 2 x 3.4 >= 5 m/s2 band */
+static void e_quant_window(abs_params_t *p) { p->io.period_us = 5001u; } /* 8 x 5.001 ms > 40 ms */
+static void e_quant_window_ok(abs_params_t *p) { p->io.period_us = 10000u; p->window_periods = 4u; }
 static void e_quant_wheel(abs_params_t *p) { p->io.wheel_pulses_per_rev = 512u; p->decel_enter_mmps2 = 200000u; p->decel_exit_mmps2 = 0u; }
 static void e_quant_nose(abs_params_t *p) { p->io.nose_pulses_per_rev = 256u; }
 static void e_quant_spinup(abs_params_t *p)
@@ -159,7 +163,7 @@ static void e_quant_spinup(abs_params_t *p)
     p->spinup_speed_mmps = 1000u;
 }
 static void e_quant_spinup_ok(abs_params_t *p) { e_quant_spinup(p); p->spinup_speed_mmps = 1100u; }
-static void e_edge_ok(abs_params_t *p) { p->window_periods = 32u; p->slip_exit_q10 = (uint16_t)(p->slip_enter_q10 - 1u); }
+static void e_edge_ok(abs_params_t *p) { p->window_periods = 32u; p->io.period_us = 1250u; /* 40 ms window */ p->slip_exit_q10 = (uint16_t)(p->slip_enter_q10 - 1u); }
 
 static void test_SR_11_invalid_parameters_refused(void **state)
 {
@@ -231,6 +235,10 @@ static void test_SR_11_coarse_quantization_refused(void **state)
     (void)state;
     assert_int_equal(init_with(e_quant_decel), ABS_PARAM_QUANT);
     assert_int_equal(init_with(e_quant_decel_ok), ABS_PARAM_OK);
+    assert_int_equal(init_with(e_quant_decel4), ABS_PARAM_QUANT);
+    assert_int_equal(init_with(e_quant_band), ABS_PARAM_QUANT);
+    assert_int_equal(init_with(e_quant_window), ABS_PARAM_QUANT);
+    assert_int_equal(init_with(e_quant_window_ok), ABS_PARAM_OK);
     assert_int_equal(init_with(e_quant_wheel), ABS_PARAM_QUANT);
     assert_int_equal(init_with(e_quant_nose), ABS_PARAM_QUANT);
     assert_int_equal(init_with(e_quant_spinup), ABS_PARAM_QUANT);
@@ -238,6 +246,7 @@ static void test_SR_11_coarse_quantization_refused(void **state)
     /* the accepted set satisfies every relation (abs_quant_vals) */
     rig_t r;
     rig_init(&r);
+    assert_true(4u * r.s.wheel_decel_k <= r.p.decel_enter_mmps2);
     assert_true(2u * r.s.wheel_decel_k < r.p.decel_enter_mmps2 - r.p.decel_exit_mmps2);
     assert_true(16u * r.s.wheel_scale_q8 <= (uint32_t)r.p.lock_enter_ratio_q10 * r.p.lock_min_speed_mmps);
     assert_true(16u * r.s.nose_scale_q8 <= (uint32_t)r.p.lock_enter_ratio_q10 * r.p.lock_min_speed_mmps);
