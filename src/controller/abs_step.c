@@ -785,14 +785,16 @@ static void store_counts(abs_state_t *s, uint16_t head, uint16_t wheel, uint16_t
     s->nose_ring[head] = (int16_t)nose;
 }
 
-/* Writes the period's values back into the state: the one place where the
- * step stores the estimates, flags and command (the new counts into ring
- * slot d->head, then the scalars); the monitors' counters and the output
- * frame follow in store_monitors (one function with all the stores left
- * its frame goals at the prover timeout under load). Its postconditions
- * restate what it wrote, at entry values of the record (\old), which is
- * what abs_step's proof composes. */
-/*@ requires \valid(s) && \valid_read(d) && \separated(s, d);
+/* Writes the period's values back into the state and the output frame: the
+ * one place where the step stores (the new counts into ring slot d->head,
+ * then the scalars). Its postconditions restate what it wrote, at entry
+ * values of the records (\old), which is what abs_step's proof composes:
+ * one function, so that abs_step needs no frame argument between the state
+ * and the output frame, whose fields share WP memory chunks; the equalities
+ * are split into small groups, one goal each (a goal with all of them took
+ * cvc4 10-14 s, at the timeout under load). */
+/*@ requires \valid(s) && \valid(out) && \valid_read(d) && \valid_read(v);
+    requires \separated(s, out, d, v);
     requires abs_state_ok(s);
     requires abs_decision_ok(d, s->wheel_max_pulses, s->nose_max_pulses, s->hold_periods,
                              s->nose_dead_periods, s->wheel_dead_periods);
@@ -800,31 +802,50 @@ static void store_counts(abs_state_t *s, uint16_t head, uint16_t wheel, uint16_t
             s->wheel_mmps, s->nose_mmps, s->decel_mmps2,
             s->ref_mmps, s->since_wow, s->wow, s->spun_up, s->modulating, s->lock_flag,
             s->decel_flag, s->slip_flag, s->onset_dac, s->recovering, s->hold_left,
-            s->reapply_target_dac, s->cmd_q8, s->situation;
+            s->reapply_target_dac, s->cmd_q8, s->situation, s->nose_quiet, s->nose_dead,
+            s->wheel_bad, s->wheel_dead, *out;
     // abs_state_ok(s), part by part (one goal for all of it timed out)
     ensures s->initialized == 1 && abs_scaling_ok(s) && abs_rates_ok(s);
     ensures abs_ring_ok(s);
-    ensures abs_speeds_ok(s) && abs_nose_ok(s) && abs_wheel_ok(s);
+    ensures abs_speeds_ok(s) && abs_nose_ok(s);
+    ensures abs_wheel_ok(s);
     ensures s->head < ABS_RING_SIZE && s->last_wheel_pulses <= s->wheel_max_pulses &&
             s->cmd_q8 <= ABS_CMD_Q8_MAX && s->onset_dac <= ABS_DAC_MAX &&
             s->reapply_target_dac <= ABS_DAC_MAX && s->hold_left <= s->hold_periods;
     ensures s->wow <= 1 && s->spun_up <= 1 && s->decel_flag <= 1 && s->slip_flag <= 1 &&
             s->lock_flag <= 1 && s->recovering <= 1 && s->modulating <= 1 &&
             1 <= s->situation <= 10;
+    ensures s->wheel_max_pulses == \old(s->wheel_max_pulses) &&
+            s->nose_max_pulses == \old(s->nose_max_pulses) &&
+            s->hold_periods == \old(s->hold_periods) &&
+            s->reapply_q8 == \old(s->reapply_q8) && s->apply_q8 == \old(s->apply_q8) &&
+            s->nose_dead_periods == \old(s->nose_dead_periods) &&
+            s->wheel_dead_periods == \old(s->wheel_dead_periods) &&
+            s->ref_fault_ramp_mmps == \old(s->ref_fault_ramp_mmps);
+    ensures s->nose_quiet == \old(d->nose_quiet) && s->nose_dead == \old(d->nose_dead);
+    ensures s->wheel_bad == \old(d->wheel_bad) && s->wheel_dead == \old(d->wheel_dead);
     ensures s->nose_mmps == \old(d->nose_mmps) && s->wow == \old(d->wow) &&
-            s->spun_up == \old(d->spun_up) && s->since_wow == \old(d->since_wow) &&
-            s->onset_dac == \old(d->onset_dac) && s->recovering == \old(d->recovering);
+            s->spun_up == \old(d->spun_up);
+    ensures s->since_wow == \old(d->since_wow) && s->onset_dac == \old(d->onset_dac) &&
+            s->recovering == \old(d->recovering);
     ensures s->wheel_mmps == \old(d->wheel_mmps) && s->decel_mmps2 == \old(d->decel_mmps2) &&
-            s->ref_mmps == \old(d->ref_mmps) && s->modulating == \old(d->modulating) &&
-            s->lock_flag == \old(d->lock_flag) && s->decel_flag == \old(d->decel_flag) &&
-            s->slip_flag == \old(d->slip_flag) && s->hold_left == \old(d->hold_left) &&
-            s->reapply_target_dac == \old(d->reapply_target_dac) &&
-            s->cmd_q8 == \old(d->cmd_q8) && s->situation == \old(d->situation);
+            s->ref_mmps == \old(d->ref_mmps);
+    ensures s->modulating == \old(d->modulating) && s->lock_flag == \old(d->lock_flag) &&
+            s->decel_flag == \old(d->decel_flag) && s->slip_flag == \old(d->slip_flag);
+    ensures s->hold_left == \old(d->hold_left) &&
+            s->reapply_target_dac == \old(d->reapply_target_dac);
+    ensures s->cmd_q8 == \old(d->cmd_q8) && s->situation == \old(d->situation);
+    ensures out->valve_dac == \old(d->cmd_q8) / 256 && out->situation == \old(d->situation) &&
+            out->faults == \old(d->faults) &&
+            out->antiskid_inop ==
+              (\old(v->armed) == 0 || \old(v->wheel_valid) == 0 || \old(d->wheel_dead) == 1 ? 1 : 0);
 */
-static void store_state(abs_state_t *s, const abs_decision_t *d)
+static void store_state(abs_state_t *s, abs_output_t *out, const abs_decision_t *d,
+                        const abs_inputs_t *v)
 {
-    /* read the record whole before the first store: no aliasing argument */
+    /* read both records whole before the first store: no aliasing argument */
     const abs_decision_t n = *d;
+    const abs_inputs_t in = *v;
     store_counts(s, n.head, n.wheel_pulses, n.nose_pulses);
     s->head = n.head;
     /* a bad count arrives here as the last good one (validate_inputs) */
@@ -846,34 +867,6 @@ static void store_state(abs_state_t *s, const abs_decision_t *d)
     s->reapply_target_dac = n.reapply_target_dac;
     s->cmd_q8 = n.cmd_q8;
     s->situation = n.situation;
-    /* the invariant part by part: one small goal each instead of one large one */
-    //@ assert abs_scaling_ok(s) && abs_rates_ok(s);
-    //@ assert abs_ring_ok(s);
-    //@ assert abs_speeds_ok(s) && abs_nose_ok(s) && abs_wheel_ok(s);
-}
-
-/* The sensor monitors' counters (SR-14, SR-15) into the state, and the
- * output frame: command, situation, fault and annunciation discretes. */
-/*@ requires \valid(s) && \valid(out) && \valid_read(d) && \valid_read(v);
-    requires \separated(s, out, d, v);
-    requires 1 <= s->ref_fault_ramp_mmps <= s->ref_ramp_mmps;
-    requires 1 <= s->nose_dead_periods <= 20000 && 1 <= s->wheel_dead_periods <= 20000;
-    requires abs_nose_mon_ok(d, s->nose_dead_periods) && abs_wheel_mon_ok(d, s->wheel_dead_periods);
-    assigns s->nose_quiet, s->nose_dead, s->wheel_bad, s->wheel_dead, *out;
-    ensures abs_nose_ok(s) && abs_wheel_ok(s);
-    ensures s->nose_quiet == \old(d->nose_quiet) && s->nose_dead == \old(d->nose_dead);
-    ensures s->wheel_bad == \old(d->wheel_bad) && s->wheel_dead == \old(d->wheel_dead);
-    ensures out->valve_dac == \old(d->cmd_q8) / 256 && out->situation == \old(d->situation) &&
-            out->faults == \old(d->faults) &&
-            out->antiskid_inop ==
-              (\old(v->armed) == 0 || \old(v->wheel_valid) == 0 || \old(d->wheel_dead) == 1 ? 1 : 0);
-*/
-static void store_monitors(abs_state_t *s, abs_output_t *out, const abs_decision_t *d,
-                           const abs_inputs_t *v)
-{
-    /* read both records whole before the first store: no aliasing argument */
-    const abs_decision_t n = *d;
-    const abs_inputs_t in = *v;
     s->nose_quiet = n.nose_quiet;
     s->nose_dead = n.nose_dead;
     s->wheel_bad = n.wheel_bad;
@@ -882,6 +875,11 @@ static void store_monitors(abs_state_t *s, abs_output_t *out, const abs_decision
     out->situation = n.situation;
     out->faults = n.faults;
     out->antiskid_inop = (in.armed == 0u || in.wheel_valid == 0u || n.wheel_dead != 0u) ? 1u : 0u;
+    /* the invariant part by part: one small goal each instead of one large one */
+    //@ assert abs_scaling_ok(s) && abs_rates_ok(s);
+    //@ assert abs_ring_ok(s);
+    //@ assert abs_speeds_ok(s) && abs_nose_ok(s);
+    //@ assert abs_wheel_ok(s);
 }
 
 /* Every stage before store_state reads the state as it was at entry. */
@@ -897,6 +895,5 @@ void abs_step(abs_state_t *s, const abs_params_t *p, const abs_frame_t *in, abs_
     decide_mode(s, p, &v, &d);
     decide_recovery(s, &v, in->brake_pressure_adc, &d);
     decide_command(s, p, &v, &d);
-    store_state(s, &d);
-    store_monitors(s, out, &d, &v);
+    store_state(s, out, &d, &v);
 }
