@@ -56,16 +56,21 @@
       wsum * dk <= 2147483647;
 
     // SR-11: one sensor count must be fine against the detector thresholds it
-    // feeds. The window difference of two pulse sums, each quantized to one
-    // count, swings by two counts: two counts' deceleration must stay inside
-    // the 4E band (else quantization alone sets and clears the flag); the
-    // lock-entry speed at lock_min_speed and the spin-up speed must each span
-    // at least four counts of the windowed speed (scale_q8 / 256 mm/s each).
-    predicate abs_quant_vals(integer dk, integer wscale, integer nscale, abs_params_t *p) =
-      2 * dk < p->decel_enter_mmps2 - p->decel_exit_mmps2 &&
-      16 * wscale <= p->lock_enter_ratio_q10 * p->lock_min_speed_mmps &&
-      16 * nscale <= p->lock_enter_ratio_q10 * p->lock_min_speed_mmps &&
-      wscale <= 64 * p->spinup_speed_mmps;
+    // feeds, and the estimate recent enough. The deceleration is the
+    // difference of two windowed pulse sums: its quantization noise reached
+    // decel_enter at three counts (1 ms period: 3 x 13.4 m/s^2, the wet stop
+    // 1.142 x ideal), so decel_enter must span four counts, and two counts
+    // (the swing of two sums quantized to one count each) must stay inside
+    // the 4E band; the lock-entry speed at lock_min_speed and the spin-up
+    // speed must each span four counts of the windowed speed (scale_q8 / 256
+    // mm/s each); the window must span at most 40 ms (80 ms: wet 1.119 x
+    // ideal). (Over values, not the struct: see abs_quant_ok below.)
+    predicate abs_quant_vals(integer dk, integer wscale, integer nscale, integer decel_enter,
+                             integer decel_exit, integer lock_enter_q10, integer lock_min,
+                             integer spinup, integer window, integer period_us) =
+      4 * dk <= decel_enter && 2 * dk < decel_enter - decel_exit &&
+      16 * wscale <= lock_enter_q10 * lock_min && 16 * nscale <= lock_enter_q10 * lock_min &&
+      wscale <= 64 * spinup && window * period_us <= 40000;
 
     // rates, pressure scale and ramp derived at init
     predicate abs_rates_vals(integer ramp, integer press, integer drop, integer release,
@@ -95,18 +100,10 @@
     // SR-16: ring slot of the count of age a (1 = the newest stored count)
     logic integer abs_ring_idx(integer head, integer a) = (head + ABS_RING_SIZE + 1 - a) % ABS_RING_SIZE;
 
-    // SR-16: sums of the stored wheel / nose counts of ages from .. to - 1
-    // (well-founded: to - from decreases)
-    logic integer abs_wheel_sum{L}(abs_state_t *s, integer from, integer to) =
-      to <= from ? 0 : abs_wheel_sum{L}(s, from, to - 1) + s->wheel_ring[abs_ring_idx(s->head, to - 1)];
-    logic integer abs_nose_sum{L}(abs_state_t *s, integer from, integer to) =
-      to <= from ? 0 : abs_nose_sum{L}(s, from, to - 1) + s->nose_ring[abs_ring_idx(s->head, to - 1)];
-
-    // SR-16: the windowed pulse sums of a period with new counts c: this
-    // window (c and the window - 1 newest stored) and the one before it
-    logic integer abs_wheel_window{L}(abs_state_t *s, integer c) = c + abs_wheel_sum{L}(s, 1, s->window);
-    logic integer abs_nose_window{L}(abs_state_t *s, integer c) = c + abs_nose_sum{L}(s, 1, s->window);
-    logic integer abs_wheel_prev_window{L}(abs_state_t *s) = abs_wheel_sum{L}(s, s->window, 2 * s->window);
+    // SR-16: sum of the ring counts of ages from .. to - 1 (well-founded:
+    // to - from decreases)
+    logic integer abs_ring_sum{L}(int16_t *ring, integer head, integer from, integer to) =
+      to <= from ? 0 : abs_ring_sum{L}(ring, head, from, to - 1) + ring[abs_ring_idx(head, to - 1)];
 */
 
 /* The state invariant abs_step preserves (SR-09) and its parts, over the
@@ -139,6 +136,22 @@
 #define abs_speeds_ok(s)                                                                  \
     (0 <= (s)->wheel_mmps <= ABS_SPEED_MAX && 0 <= (s)->nose_mmps <= ABS_SPEED_MAX &&     \
      0 <= (s)->ref_mmps <= ABS_SPEED_MAX)
+
+/* SR-11: the quantization relations of derived constants dk, wscale, nscale
+ * against the thresholds of parameters p (expanded in the contract, so that
+ * the field reads stand in the goal: the reason given above) */
+#define abs_quant_ok(dk, wscale, nscale, p)                                               \
+    abs_quant_vals(dk, wscale, nscale, (p)->decel_enter_mmps2, (p)->decel_exit_mmps2,      \
+                   (p)->lock_enter_ratio_q10, (p)->lock_min_speed_mmps, (p)->spinup_speed_mmps, \
+                   (p)->window_periods, (p)->io.period_us)
+
+/* the same with the parameters read at entry (postconditions of functions
+ * that store into the state: no frame argument for *p) */
+#define abs_quant_ok_old(dk, wscale, nscale, p)                                           \
+    abs_quant_vals(dk, wscale, nscale, \old((p)->decel_enter_mmps2),                      \
+                   \old((p)->decel_exit_mmps2), \old((p)->lock_enter_ratio_q10),          \
+                   \old((p)->lock_min_speed_mmps), \old((p)->spinup_speed_mmps),          \
+                   \old((p)->window_periods), \old((p)->io.period_us))
 
 /* SR-15: the wheel-sensor monitor's constant and counters */
 #define abs_wheel_ok(s)                                                                   \
