@@ -328,7 +328,6 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
     if (scaling_fits(n, wmax, nmax, wscale, nscale, dk) == 0) {
         return ABS_PARAM_SCALING;
     }
-    const int quant_ok = quant_fits(p, wscale, nscale, dk);
     //@ assert n * wmax <= 32 * 4096 && n * nmax <= 32 * 4096;
     const uint64_t wsum = n * wmax;
     const uint64_t nsum = n * nmax;
@@ -351,6 +350,8 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
     //@ assert fault_ramp <= ramp;
     //@ assert nose_dead >= 1 && wheel_dead >= 1;
     //@ assert abs_rates_vals(ramp, press, drop, release, reapply, apply);
+    /* the last read of *p: after it, only stores into *s */
+    const int quant_ok = quant_fits(p, wscale, nscale, dk);
     s->window = (uint16_t)n;
     s->wheel_max_pulses = (uint16_t)wmax;
     s->nose_max_pulses = (uint16_t)nmax;
