@@ -871,15 +871,16 @@ static void store_state(abs_state_t *s, abs_output_t *out, const abs_decision_t 
     s->nose_dead = n.nose_dead;
     s->wheel_bad = n.wheel_bad;
     s->wheel_dead = n.wheel_dead;
-    out->valve_dac = (uint16_t)(n.cmd_q8 / 256u);
-    out->situation = n.situation;
-    out->faults = n.faults;
-    out->antiskid_inop = (in.armed == 0u || in.wheel_valid == 0u || n.wheel_dead != 0u) ? 1u : 0u;
-    /* the invariant part by part: one small goal each instead of one large one */
+    /* the invariant part by part, before the output stores: one small goal
+     * each, with no frame argument between *s and *out in it */
     //@ assert abs_scaling_ok(s) && abs_rates_ok(s);
     //@ assert abs_ring_ok(s);
     //@ assert abs_speeds_ok(s) && abs_nose_ok(s);
     //@ assert abs_wheel_ok(s);
+    out->valve_dac = (uint16_t)(n.cmd_q8 / 256u);
+    out->situation = n.situation;
+    out->faults = n.faults;
+    out->antiskid_inop = (in.armed == 0u || in.wheel_valid == 0u || n.wheel_dead != 0u) ? 1u : 0u;
 }
 
 /* Every stage before store_state reads the state as it was at entry. */
