@@ -95,7 +95,23 @@ define proof_merge
 	end=$$(cat $(foreach p,$(PROOF_$(1)_PARTS),$(PROOF_REPORTS)/$(1).$(p).$(2).end) | sort -n | tail -1); \
 	$(PROOF_$(1)_GATE) $(1) $(PROOF_REPORTS) $$((end - start)) $(2) \
 	  $$(cat $(PROOF_REPORTS)/$(1).$(2).rc) $(PROOF_$(1)_GATE_ARGS)
+	$(if $(PROOF_$(1)_REQUIREMENTS),@tools/property_gate.py $(PROPERTY_MANIFEST) \
+	  $(PROOF_$(1)_REQUIREMENTS) $(1) $(PROOF_REPORTS)/$(1).json)
 endef
+
+# The required-property manifest (spec/properties.tsv): every requirement's
+# properties must exist under their exact names and be proved, and every
+# requirement-tagged property must be listed (tools/property_gate.py). A
+# module that names its requirements table is checked after its gate.
+PROPERTY_MANIFEST := spec/properties.tsv
+PROOF_controller_REQUIREMENTS := spec/requirements.md
+
+.PHONY: property-gate-selftest
+# the gate must fail on a manifest that lists a property the report lacks,
+# and on a report property that the manifest leaves out
+property-gate-selftest:
+	@tools/property_gate_selftest.sh
+CHECK_TARGETS += property-gate-selftest
 
 # $(1) module: proof-<m>-<part> / proof-replay-<m>-<part> (one run each, so
 # that make -j2 runs them side by side) and proof-<m> / proof-replay-<m>.
