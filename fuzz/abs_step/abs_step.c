@@ -27,7 +27,9 @@
  *         discrete > 1, pulse counts above the derived maxima, pressure ADC
  *         >= 1023); antiskid_inop exactly when disarmed or wheel count bad
  *  SR-11  abs_init accepts only parameters inside the ranges documented in
- *         abs_params.h (and refuses with a code 1..9 and a text otherwise)
+ *         abs_params.h (and refuses with a code 1..10 and a text otherwise),
+ *         and refuses (ABS_PARAM_QUANT) exactly the quantizations too coarse
+ *         for the detectors, recomputed here in doubles
  *  SR-13  disarmed or wheel sensor bad => 1E, 2E or 10E, and 10E passes the
  *         demand through unmodulated
  * plus the state ranges of abs_unit.h (speeds 0..ABS_SPEED_MAX, command
@@ -82,7 +84,8 @@ enum bound_rule {
     BOUND_FIXED,     /* lo..hi as written */
     BOUND_LO_REF,    /* lo = ref (if ref <= hi, else the table's lo) */
     BOUND_HI_BELOW,  /* hi = ref - 1 (0 if ref = 0) */
-    BOUND_HI_4X      /* hi = min(4 * ref, the table's hi) */
+    BOUND_HI_4X,     /* hi = min(4 * ref, the table's hi) */
+    BOUND_HI_REF     /* hi = min(ref, the table's hi) */
 };
 
 typedef struct param_field {
@@ -116,7 +119,7 @@ static const param_field_t param_fields[] = {
     FIXED(spinup_timeout_ms, 0u, 10000u),
     FIXED(lock_enter_ratio_q10, 102u, 922u),                          /* 14 */
     FIELD(lock_exit_ratio_q10, 0u, 1024u, BOUND_LO_REF, 14u),
-    FIXED(lock_min_speed_mmps, 1000u, 60000u),
+    FIELD(lock_min_speed_mmps, 1000u, 60000u, BOUND_HI_REF, 10u), /* at most low_speed */
     FIXED(decel_enter_mmps2, 2000u, 200000u),                         /* 17 */
     FIELD(decel_exit_mmps2, 0u, 0u, BOUND_HI_BELOW, 17u),
     FIXED(slip_enter_q10, 10u, 512u),                                 /* 19 */
@@ -130,6 +133,8 @@ static const param_field_t param_fields[] = {
     FIELD(apply_rate_kpa_per_s, 0u, 10000000u, BOUND_LO_REF, 26u),
     FIXED(nose_dead_ms, 1000u, 10000u),
     FIXED(ref_fault_decel_mmps2, 1000u, 30000u), /* valid only up to ref_decel_limit */
+    FIXED(wheel_dead_ms, 500u, 10000u),
+    FIXED(wheel_over_ratio_q10, 1100u, 2048u),
 };
 #undef FIXED
 #undef FIELD
@@ -175,6 +180,7 @@ static void draw_fields(fuzz_bytes_t *b, abs_params_t *p, size_t first, size_t l
         case BOUND_LO_REF: lo = ref <= hi ? ref : lo; break;
         case BOUND_HI_BELOW: hi = ref > 0u ? ref - 1u : 0u; break;
         case BOUND_HI_4X: hi = 4u * ref < hi ? 4u * ref : hi; break;
+        case BOUND_HI_REF: hi = ref < hi ? ref : hi; break;
         default: break;
         }
         field_set(p, k, fb_range_u32(b, lo, hi));
@@ -207,7 +213,8 @@ FUZZ_ORACLE static int documented_ranges_hold(const abs_params_t *p)
            in(p->spinup_speed_mmps, 1000u, 60000u) && in(p->spinup_ratio_q10, 512u, 1024u) &&
            p->spinup_timeout_ms <= 10000u && in(p->lock_enter_ratio_q10, 102u, 922u) &&
            in(p->lock_exit_ratio_q10, p->lock_enter_ratio_q10, 1024u) &&
-           in(p->lock_min_speed_mmps, 1000u, 60000u) && in(p->decel_enter_mmps2, 2000u, 200000u) &&
+           in(p->lock_min_speed_mmps, 1000u, p->low_speed_mmps) &&
+           in(p->decel_enter_mmps2, 2000u, 200000u) &&
            p->decel_exit_mmps2 < p->decel_enter_mmps2 && in(p->slip_enter_q10, 10u, 512u) &&
            p->slip_exit_q10 < p->slip_enter_q10 && p->drop_ratio_q10 <= 1023u &&
            in(p->drop_rate_kpa_per_s, 1000u, 10000000u) &&
@@ -215,7 +222,36 @@ FUZZ_ORACLE static int documented_ranges_hold(const abs_params_t *p)
            p->reapply_ratio_q10 <= 1024u && in(p->reapply_rate_kpa_per_s, 100u, 1000000u) &&
            in(p->apply_rate_kpa_per_s, p->reapply_rate_kpa_per_s, 10000000u) &&
            in(p->nose_dead_ms, 1000u, 10000u) &&
-           in(p->ref_fault_decel_mmps2, 1000u, p->ref_decel_limit_mmps2);
+           in(p->ref_fault_decel_mmps2, 1000u, p->ref_decel_limit_mmps2) &&
+           in(p->wheel_dead_ms, 500u, 10000u) && in(p->wheel_over_ratio_q10, 1100u, 2048u);
+}
+
+/* SR-11 quantization, recomputed in doubles from the I/O geometry (not from
+ * abs_init's integer constants): the margin (smallest relative slack, < 0
+ * when a relation is broken) of decel_enter >= 4 steps, the 4E band > 2
+ * steps, the lock and spin-up speeds >= 4 speed counts, the window <= 40 ms. */
+FUZZ_ORACLE static double quant_margin(const abs_params_t *p)
+{
+    const double two_pi = 6.283185307179586;
+    const double t_s = p->io.period_us * 1e-6;
+    const double n = p->window_periods;
+    const double wlsb = two_pi * p->io.wheel_radius_mm / (p->io.wheel_pulses_per_rev * n * t_s);
+    const double nlsb = two_pi * p->io.nose_radius_mm / (p->io.nose_pulses_per_rev * n * t_s);
+    const double step = wlsb / (n * t_s); /* mm/s^2 per pulse difference */
+    const double lock_mmps = p->lock_enter_ratio_q10 / 1024.0 * p->lock_min_speed_mmps;
+    const double m[] = {
+        (p->decel_enter_mmps2 - 4.0 * step) / p->decel_enter_mmps2,
+        ((double)p->decel_enter_mmps2 - p->decel_exit_mmps2 - 2.0 * step) /
+            ((double)p->decel_enter_mmps2 - p->decel_exit_mmps2),
+        (lock_mmps - 4.0 * wlsb) / lock_mmps, (lock_mmps - 4.0 * nlsb) / lock_mmps,
+        (p->spinup_speed_mmps - 4.0 * wlsb) / p->spinup_speed_mmps,
+        (40000.0 - n * p->io.period_us) / 40000.0,
+    };
+    double least = m[0];
+    for (size_t i = 1; i < sizeof m / sizeof m[0]; i++) {
+        least = m[i] < least ? m[i] : least;
+    }
+    return least;
 }
 
 FUZZ_ORACLE static void check_state(const abs_state_t *s, unsigned step)
@@ -248,8 +284,13 @@ FUZZ_ORACLE static void check_init(int rc, const abs_params_t *p, const abs_stat
     if (rc == ABS_PARAM_OK && (!doc_ok || s->initialized != 1u)) {
         fail("SR-11 abs_init accepted parameters outside the documented ranges", 0u);
     }
-    if (rc != ABS_PARAM_OK && doc_ok && rc != ABS_PARAM_SCALING) {
+    /* the integer constants round: within 1 % of a bound either verdict is right */
+    if (rc != ABS_PARAM_OK && doc_ok && rc != ABS_PARAM_SCALING &&
+        !(rc == ABS_PARAM_QUANT && quant_margin(p) < 0.01)) {
         fail("SR-11 abs_init refused documented-valid parameters (not a scaling limit)", 0u);
+    }
+    if (rc == ABS_PARAM_OK && quant_margin(p) < -0.01) {
+        fail("SR-11 abs_init accepted a quantization too coarse for the detectors", 0u);
     }
     if (rc == ABS_PARAM_OK) {
         check_state(s, 0u);

@@ -358,6 +358,27 @@ static void jvalue(jcur_t *j, int depth, labels_t *lab)
     ws(j);
     if (*j->p == '{') {
         jobject(j, depth + 1, lab);
+    } else if (*j->p == '[') {
+        /* the writer's lists (violations) hold strings only */
+        j->p++;
+        ws(j);
+        if (*j->p == ']') {
+            j->p++;
+            return;
+        }
+        for (;;) {
+            ws(j);
+            if (*j->p != '"') fail("JSON: a list holds strings", j->out);
+            jstring(j, NULL, 0);
+            ws(j);
+            if (*j->p == ',') {
+                j->p++;
+                continue;
+            }
+            if (*j->p != ']') fail("JSON: ',' or ']' expected", j->out);
+            j->p++;
+            return;
+        }
     } else if (*j->p == '"') {
         jstring(j, NULL, 0);
     } else if (strncmp(j->p, "true", 4) == 0) {

@@ -113,6 +113,14 @@ static void e_drop(abs_params_t *p) { p->drop_ratio_q10 = 1024u; }
 static void e_rates(abs_params_t *p) { p->apply_rate_kpa_per_s = p->reapply_rate_kpa_per_s - 1u; }
 static void e_hold(abs_params_t *p) { p->hold_ms = 1001u; }
 static void e_scaling(abs_params_t *p) { p->io.wheel_pulses_per_rev = 4096u; p->io.wheel_radius_mm = 100u; p->io.period_us = 10000u; p->sensor_max_mmps = 250000u; }
+/* the nose scale alone beyond 24 bits (one tooth, large wheel, short window) */
+static void e_scaling_nose(abs_params_t *p)
+{
+    p->io.nose_pulses_per_rev = 1u;
+    p->io.nose_radius_mm = 2000u;
+    p->io.period_us = 500u;
+    p->window_periods = 4u;
+}
 static void e_nose_dead_lo(abs_params_t *p) { p->nose_dead_ms = 999u; }
 static void e_nose_dead_hi(abs_params_t *p) { p->nose_dead_ms = 10001u; }
 static void e_fault_ramp_lo(abs_params_t *p) { p->ref_fault_decel_mmps2 = 999u; }
@@ -186,6 +194,7 @@ static void test_SR_11_invalid_parameters_refused(void **state)
     assert_int_equal(init_with(e_rates), ABS_PARAM_PRESSURE);
     assert_int_equal(init_with(e_hold), ABS_PARAM_PRESSURE);
     assert_int_equal(init_with(e_scaling), ABS_PARAM_SCALING);
+    assert_int_equal(init_with(e_scaling_nose), ABS_PARAM_SCALING);
     assert_int_equal(init_with(e_edge_ok), ABS_PARAM_OK);
     assert_int_equal(init_with(e_period_hi), ABS_PARAM_IO);
     assert_int_equal(init_with(e_wppr_hi), ABS_PARAM_IO);
@@ -687,6 +696,12 @@ static void test_SR_15_dead_wheel_sensor_declared_failed(void **state)
     /* and pedal demand still rules: no pedal, no brake */
     rig_step(&r, 50.0, 50.0, 0u, 1u, 1u);
     assert_int_equal(r.out.valve_dac, 0u);
+    /* an out-of-range count on top of the declared failure: one WHEEL bit */
+    abs_frame_t f = {500u, 1023u, (uint16_t)(r.s.wheel_max_pulses + 1u), 115u, 1u, 1u};
+    abs_step(&r.s, &r.p, &f, &r.out);
+    assert_int_equal(r.out.faults, ABS_FAULT_WHEEL_SENSOR);
+    assert_int_equal(r.out.antiskid_inop, 1u);
+    assert_int_equal(r.s.wheel_dead, 1u);
 }
 
 /* SR-15: a physical lock that the release ends (the wheel spins up again)

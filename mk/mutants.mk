@@ -1,0 +1,18 @@
+# mk/mutants.mk -- the controller's mutation gate (issue: green must mean
+# correct). tools/mutants/mutants.tsv is the reviewed catalogue; each mutant
+# is proved (WP on the changed function, from a scratch copy of the
+# committed cache) and then tested, in build/mutants/<id>/. The record,
+# reports/mutants/mutants.json, is evidence: it names the commit and the
+# hash of the controller sources it was made from.
+#
+#   make mutants                   every mutant, two at a time
+#   make mutants MUTANTS=M01,M24   a selection (no record written)
+.PHONY: mutants
+MUTANTS ?=
+mutants: $(WP_POLL_CMXS) | $(BUILD)/.bootstrapped
+	@tools/mutants/run_mutants.py --jobs 2 $(if $(MUTANTS),--only $(MUTANTS))
+
+# A make variable as make expands it (the mutation runner reads the WP
+# settings from here, so that mutants are proved exactly as the gate proves).
+print-%:
+	@echo '$($*)'
