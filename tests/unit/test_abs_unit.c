@@ -226,6 +226,29 @@ static void test_SR_11_invalid_parameters_refused(void **state)
     assert_int_equal(init_with(e_wheel_edges_ok2), ABS_PARAM_OK);
 }
 
+/* A drop rate beyond full scale in one period saturates at 4095 counts
+ * (the longest accepted period, the fastest documented rate). */
+static void test_rate_saturates_at_full_scale_per_period(void **state)
+{
+    (void)state;
+    abs_params_t p;
+    abs_state_t s;
+    abs_params_default(&p, &IO);
+    p.io.period_us = 5000u;
+    p.drop_rate_kpa_per_s = 10000000u;
+    assert_int_equal(abs_init(&s, &p), ABS_PARAM_OK);
+    assert_int_equal(s.drop_q8, ABS_CMD_Q8_MAX);
+    assert_true(s.release_q8 < ABS_CMD_Q8_MAX);
+    /* and one below a Q8 count per period is raised to one (a set the
+     * quantization check then refuses, with its constants derived) */
+    abs_params_default(&p, &IO);
+    p.io.period_us = 600u;
+    p.io.supply_kpa = 65535u;
+    p.release_rate_kpa_per_s = 100u;
+    assert_int_equal(abs_init(&s, &p), ABS_PARAM_QUANT);
+    assert_int_equal(s.release_q8, 1u);
+}
+
 /* SR-11: "no lock gap": lock detection starts at or below the speed at
  * which modulation starts, so no reference speed modulates without it. */
 static void test_SR_11_lock_gap_refused(void **state)
@@ -926,6 +949,7 @@ int main(void)
         cmocka_unit_test(test_SR_11_defaults_accepted),
         cmocka_unit_test(test_SR_11_invalid_parameters_refused),
         cmocka_unit_test(test_SR_11_lock_gap_refused),
+        cmocka_unit_test(test_rate_saturates_at_full_scale_per_period),
         cmocka_unit_test(test_SR_11_coarse_quantization_refused),
         cmocka_unit_test(test_SR_15_dead_wheel_sensor_declared_failed),
         cmocka_unit_test(test_SR_15_recovering_lock_not_declared),
