@@ -812,6 +812,33 @@ static void test_SR_15_no_count_when_not_in_charge(void **state)
     assert_int_equal(r.out.faults, 0u);
 }
 
+/* A unit reset on the ground at speed (abs_init mid-rollout, e.g. a power
+ * interrupt) recovers without a lock: the empty window reads low for at
+ * most one window (2E, released, not 3E), then the unit modulates again,
+ * raises no fault and re-applies towards demand. */
+static void test_reset_at_speed_recovers_without_lock(void **state)
+{
+    (void)state;
+    rig_t r;
+    rig_init(&r);
+    rig_rollout(&r, 60.0);
+    assert_int_equal(abs_init(&r.s, &r.p), ABS_PARAM_OK);
+    int released = 0;
+    for (int i = 0; i < 400; i++) {
+        const abs_output_t *o = rig_step(&r, 58.0, 60.0, 1023u, 1u, 1u);
+        assert_int_not_equal(o->situation, ABS_SIT_LOCKED);
+        assert_int_equal(o->faults, 0u);
+        assert_int_equal(o->antiskid_inop, 0u);
+        if (o->situation == ABS_SIT_NO_SPINUP) {
+            released++;
+        }
+    }
+    assert_true(released <= (int)r.s.window);
+    assert_int_equal(r.s.spun_up, 1u);
+    assert_int_equal(r.s.modulating, 1u);
+    assert_true(r.out.valve_dac > 0u);
+}
+
 static void test_SR_14_silent_nose_sensor_declared_failed(void **state)
 {
     (void)state;
@@ -955,6 +982,7 @@ int main(void)
         cmocka_unit_test(test_SR_15_recovering_lock_not_declared),
         cmocka_unit_test(test_SR_15_stuck_high_wheel_declared_failed),
         cmocka_unit_test(test_SR_15_no_count_when_not_in_charge),
+        cmocka_unit_test(test_reset_at_speed_recovers_without_lock),
         cmocka_unit_test(test_SR_03_airborne_full_release),
         cmocka_unit_test(test_since_wow_saturates_on_long_ground_roll),
         cmocka_unit_test(test_SR_04_no_spinup_release_until_timeout),
