@@ -7,6 +7,13 @@
 #
 #   make mutants                   every mutant, two at a time
 #   make mutants MUTANTS=M01,M24   a selection (no record written)
+#
+# KNOWN DEFECT, not yet evidence: in its first trial (M24, M34, M40) the
+# runner's WP step reported the mutated functions proved, although the same
+# Frama-C command run from a shell leaves the mutated goal unproved (M24:
+# measure_speeds' SR_16_decel, "Failed" in the shell, "Qed: Valid" under the
+# runner). All three were killed by the tests. Until that difference is
+# understood, no record is committed and "killed by proof" is not claimed.
 .PHONY: mutants
 MUTANTS ?=
 mutants: $(WP_POLL_CMXS) | $(BUILD)/.bootstrapped

@@ -18,6 +18,9 @@ equivalent with its argument ("equivalent"). The record (default
 reports/mutants/mutants.json) names the commit and the SHA-256 of the
 controller sources it was made from, and each mutant's verdict and killer.
 Exit 1 if a non-equivalent mutant survived.
+
+Known defect (mk/mutants.mk): the WP verdict of step 2 disagrees with the
+same command run from a shell for M24; it is not evidence until resolved.
 """
 import argparse
 import concurrent.futures
