@@ -20,6 +20,7 @@
 
 #include "abs_frame.h"
 #include "scenario_ini.h"
+#include "test_files.h"
 #include "test_scenarios.h"
 
 /* SR-15 default wheel_dead (2 s); the slack covers the estimation window
@@ -82,16 +83,19 @@ static void test_SR_15_dead_wheel_sensor_during_modulation_wet(void **state)
 static void test_SR_11_coarse_control_period_refused_at_load(void **state)
 {
     (void)state;
-    const char *path = "build/tests/period_0p5ms.ini";
-    FILE *fp = fopen(path, "w");
-    assert_non_null(fp);
-    fputs("[scenario]\nabs_unit = on\n[sim]\ncontrol_period_s = 0.0005\n", fp);
-    assert_int_equal(fclose(fp), 0);
+    char dir[TEST_PATH_MAX];
+    char path[TEST_PATH_MAX];
+    test_make_scratch_dir(dir, sizeof dir);
+    assert_int_equal(test_write_file(dir, "period_0p5ms.ini",
+                                     "[scenario]\nabs_unit = on\n[sim]\ncontrol_period_s = 0.0005\n",
+                                     path, sizeof path),
+                     0);
     static scenario_file_t f;
     char err[1024] = "";
     assert_int_not_equal(scenario_file_load(path, &f, err, sizeof err), 0);
     assert_non_null(strstr(err, ":4: [sim] control_period_s: too coarse"));
     assert_non_null(strstr(err, "53.7 m/s2"));
+    test_remove_tree(dir);
 }
 
 int main(void)
