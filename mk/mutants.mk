@@ -8,12 +8,12 @@
 #   make mutants                   every mutant, two at a time
 #   make mutants MUTANTS=M01,M24   a selection (no record written)
 #
-# KNOWN DEFECT, not yet evidence: in its first trial (M24, M34, M40) the
-# runner's WP step reported the mutated functions proved, although the same
-# Frama-C command run from a shell leaves the mutated goal unproved (M24:
-# measure_speeds' SR_16_decel, "Failed" in the shell, "Qed: Valid" under the
-# runner). All three were killed by the tests. Until that difference is
-# understood, no record is committed and "killed by proof" is not claimed.
+# Frama-C resolves relative paths against $PWD, which the runner sets to the
+# scratch tree (its first trial, without it, proved the unmutated sources).
+# Cost: a mutant takes about 10 min (M24: 630 s, killed by proof), because
+# the scratch tree's paths change the Why3 tasks and so miss the copied
+# cache; the full catalogue is an overnight run, not part of make check.
+
 .PHONY: mutants
 MUTANTS ?=
 mutants: $(WP_POLL_CMXS) | $(BUILD)/.bootstrapped

@@ -19,8 +19,8 @@ reports/mutants/mutants.json) names the commit and the SHA-256 of the
 controller sources it was made from, and each mutant's verdict and killer.
 Exit 1 if a non-equivalent mutant survived.
 
-Known defect (mk/mutants.mk): the WP verdict of step 2 disagrees with the
-same command run from a shell for M24; it is not evidence until resolved.
+Frama-C resolves relative paths against $PWD: the runner sets it to the
+scratch tree (a first trial without it proved the unmutated sources).
 """
 import argparse
 import concurrent.futures
@@ -109,7 +109,9 @@ def prove(top, m, settings):
            "-wp-prover", "z3,cvc4,cvc5", "-wp-par", "1",
            "-wp-cache", "update", "-wp-cache-dir", "proofs/cache/controller",
            "-wp-report-json", report]
-    env = dict(os.environ, WHY3CONFIG=os.path.join(top, "proofs", "why3.conf"))
+    # Frama-C resolves relative file names against $PWD, not the process's
+    # working directory: without PWD it proved the unmutated tree
+    env = dict(os.environ, WHY3CONFIG=os.path.join(top, "proofs", "why3.conf"), PWD=top)
     run = subprocess.run(cmd, cwd=top, capture_output=True, text=True, env=env)
     if not os.path.exists(report):
         return "error", (run.stdout + run.stderr)[-400:]
@@ -128,7 +130,8 @@ def prove(top, m, settings):
 
 
 def test(top):
-    run = subprocess.run(["make", "-s", "-j2", "test"], cwd=top, capture_output=True, text=True)
+    run = subprocess.run(["make", "-s", "-j2", "test"], cwd=top, capture_output=True, text=True,
+                         env=dict(os.environ, PWD=top))
     if run.returncode == 0:
         return "survived", "tests: all passed"
     failed = sorted(set(re.findall(r"\[  FAILED  \] (test_\w+)", run.stdout + run.stderr)))
