@@ -10,9 +10,12 @@
 #
 # Frama-C resolves relative paths against $PWD, which the runner sets to the
 # scratch tree (its first trial, without it, proved the unmutated sources).
-# Cost: a mutant takes about 10 min (M24: 630 s, killed by proof), because
-# the scratch tree's paths change the Why3 tasks and so miss the copied
-# cache; the full catalogue is an overnight run, not part of make check.
+# Cost: WP schedules the provers as the offline replay does (cvc4, z3, cvc5,
+# one at a time), so an unchanged goal costs one cache lookup: the pruned
+# cache holds only the entry the replay reads, and racing z3 first (the
+# update schedule) re-ran z3 on every goal (unmutated measure_speeds: over
+# 8 min, now 14 s). A mutant then costs its failing goals' timeouts and,
+# if it survives the proof, one build and test run.
 
 .PHONY: mutants
 MUTANTS ?=

@@ -106,7 +106,7 @@ def prove(top, m, settings):
     report = os.path.join(top, "wp.json")
     cmd = ["frama-c", "-load-module", settings["poll"], "-cpp-extra-args=-Isrc/controller -Ispec",
            "-wp-fct", fn, *extra, *CTRL, *settings["common"],
-           "-wp-prover", "z3,cvc4,cvc5", "-wp-par", "1",
+           *settings["sched"],
            "-wp-cache", "update", "-wp-cache-dir", "proofs/cache/controller",
            "-wp-report-json", report]
     # Frama-C resolves relative file names against $PWD, not the process's
@@ -168,7 +168,8 @@ def main():
         rows = [r for r in rows if r["id"] in want]
     settings = {"common": make_var("WP_COMMON").split(),
                 "nolet": set(make_var("PROOF_controller_NOLET").split()),
-                "poll": os.path.join(ROOT, make_var("WP_POLL_CMXS"))}
+                "poll": os.path.join(ROOT, make_var("WP_POLL_CMXS")),
+                "sched": make_var("PROOF_controller_offline_SCHED").split()}
     results = []
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
         futs = {pool.submit(run_one, m, settings): m for m in rows}
