@@ -37,8 +37,10 @@ PROOF_controller_offline_SCHED := -wp-prover cvc4,z3,cvc5 -wp-par 1
 
 PROOF_MODULES += controller
 # Every function of the unit is in the gate: the laws (abs_law.c), init
-# (abs_init.c) and the step with all its stages (abs_step.c).
-PROOF_controller_SRCS  := src/controller/abs_law.c src/controller/abs_init.c src/controller/abs_step.c
+# (abs_init.c), the step with all its stages (abs_step.c) and the defaults
+# (abs_params.c: they satisfy the ranges, SR_11_defaults_in_range).
+PROOF_controller_SRCS  := src/controller/abs_law.c src/controller/abs_init.c src/controller/abs_step.c \
+                          src/controller/abs_params.c
 PROOF_controller_FLAGS := -cpp-extra-args="-Isrc/controller -Ispec"
 # Parts: Frama-C runs that `make -j2` puts on both cores. WP's simplifier
 # (Qed) is single-threaded per run: per function, measured with -wp-prover

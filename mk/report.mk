@@ -24,5 +24,7 @@ report-inputs: $(BIN)
 report: report-inputs
 	$(EVIDENCE)
 
+# the mutation record must be made from the current controller sources
 report-check: report-inputs
 	$(EVIDENCE) --check
+	tools/mutants/staleness.py

@@ -1,48 +1,13 @@
 /*
- * abs_state_logic.h -- ACSL predicates over abs_params_t and abs_state_t:
- * the parameter ranges abs_init accepts (SR-11) and the state invariant
- * abs_step preserves. Included by abs_unit.h after the type definitions.
+ * abs_state_logic.h -- ACSL predicates over abs_state_t: the derived
+ * constants abs_init establishes (SR-11) and the state invariant abs_step
+ * preserves. Included by abs_unit.h after the type definitions; the
+ * parameter ranges are in abs_params_logic.h.
  */
 #ifndef SKIDPROOF_ABS_STATE_LOGIC_H
 #define SKIDPROOF_ABS_STATE_LOGIC_H
 
-/*@ predicate abs_io_ok(abs_io_config_t *io) =
-      500 <= io->period_us <= 10000 &&
-      1 <= io->wheel_pulses_per_rev <= 4096 && 1 <= io->nose_pulses_per_rev <= 4096 &&
-      100 <= io->wheel_radius_mm <= 2000 && 100 <= io->nose_radius_mm <= 2000 &&
-      1000 <= io->pressure_full_scale_kpa && 1000 <= io->supply_kpa &&
-      io->pressure_full_scale_kpa <= 4 * io->supply_kpa;
-
-    // SR-11: the speed group of the ranges (ABS_PARAM_SPEED), which
-    // speed_params_ok checks on its own
-    predicate abs_speed_params_ok(abs_params_t *p) =
-      50000 <= p->sensor_max_mmps <= 250000 &&
-      1000 <= p->ref_decel_limit_mmps2 <= 30000 &&
-      1000 <= p->nose_dead_ms <= 10000 &&
-      1000 <= p->ref_fault_decel_mmps2 <= p->ref_decel_limit_mmps2 &&
-      500 <= p->wheel_dead_ms <= 10000 &&
-      p->low_speed_mmps <= 30000 &&
-      1000 <= p->spinup_speed_mmps <= 60000 &&
-      1000 <= p->lock_min_speed_mmps <= p->low_speed_mmps;
-
-    // SR-11: the ranges documented in abs_params.h
-    predicate abs_thresholds_ok(abs_params_t *p) =
-      4 <= p->window_periods <= ABS_WINDOW_MAX &&
-      abs_speed_params_ok(p) &&
-      512 <= p->spinup_ratio_q10 <= 1024 && p->spinup_timeout_ms <= 10000 &&
-      102 <= p->lock_enter_ratio_q10 <= 922 &&
-      p->lock_enter_ratio_q10 <= p->lock_exit_ratio_q10 <= 1024 &&
-      1100 <= p->wheel_over_ratio_q10 <= 2048 &&
-      2000 <= p->decel_enter_mmps2 <= 200000 && p->decel_exit_mmps2 < p->decel_enter_mmps2 &&
-      10 <= p->slip_enter_q10 <= 512 && p->slip_exit_q10 < p->slip_enter_q10 &&
-      p->drop_ratio_q10 <= 1023 && p->reapply_ratio_q10 <= 1024 && p->hold_ms <= 1000 &&
-      1000 <= p->drop_rate_kpa_per_s <= 10000000 &&
-      100 <= p->release_rate_kpa_per_s <= 1000000 &&
-      100 <= p->reapply_rate_kpa_per_s <= 1000000 &&
-      p->reapply_rate_kpa_per_s <= p->apply_rate_kpa_per_s <= 10000000;
-
-    predicate abs_params_ok(abs_params_t *p) = abs_io_ok(&p->io) && abs_thresholds_ok(p);
-
+/*@
     // sensor scaling derived at init: the 32-bit step arithmetic stays in range
     predicate abs_scaling_vals(integer window, integer wmax, integer nmax, integer wsum,
                                integer nsum, integer wscale, integer nscale, integer dk) =

@@ -26,8 +26,8 @@
  *  SR-10  fault bits set exactly for out-of-range inputs (pedal > 1023,
  *         discrete > 1, pulse counts above the derived maxima, pressure ADC
  *         >= 1023); antiskid_inop exactly when disarmed or wheel count bad
- *  SR-11  abs_init accepts only parameters inside the ranges documented in
- *         abs_params.h (and refuses with a code 1..10 and a text otherwise),
+ *  SR-11  abs_init accepts only parameters inside the ranges of the rows of
+ *         abs_param_table.h (and refuses with a code 1..10 and a text otherwise),
  *         and refuses (ABS_PARAM_QUANT) exactly the quantizations too coarse
  *         for the detectors, recomputed here in doubles
  *  SR-13  disarmed or wheel sensor bad => 1E, 2E or 10E, and 10E passes the
@@ -78,67 +78,33 @@ static void default_io(abs_io_config_t *io)
     io->supply_kpa = 20684u;
 }
 
-/* A range bound taken from a field decoded earlier (ref), so that an
- * in-range draw also respects the ordering constraints of abs_params.h. */
-enum bound_rule {
-    BOUND_FIXED,     /* lo..hi as written */
-    BOUND_LO_REF,    /* lo = ref (if ref <= hi, else the table's lo) */
-    BOUND_HI_BELOW,  /* hi = ref - 1 (0 if ref = 0) */
-    BOUND_HI_4X,     /* hi = min(4 * ref, the table's hi) */
-    BOUND_HI_REF     /* hi = min(ref, the table's hi) */
-};
+/* The parameter rows of src/controller/abs_param_table.h, interpreted at
+ * run time (kind, static range, related field): the draws below, and the
+ * oracle of SR-11, which evaluates the rows independently of abs_init's
+ * compile-time expansion of them. */
+enum row_kind { K_RANGE, K_MAX, K_MIN, K_LE, K_GE, K_LT, K_LE4 };
 
 typedef struct param_field {
+    const char *name;
     size_t off;
     size_t size;     /* 2 or 4 bytes */
-    uint32_t lo, hi; /* documented range (abs_params.h) */
-    enum bound_rule rule;
-    size_t ref;      /* index into param_fields of the bounding field */
+    uint32_t lo, hi; /* static range */
+    enum row_kind kind;
+    const char *other; /* the related field's name ("NONE" without one) */
 } param_field_t;
 
-#define FIELD(f, lo, hi, rule, ref) \
-    {offsetof(abs_params_t, f), sizeof(((abs_params_t *)0)->f), lo, hi, rule, ref}
-#define FIXED(f, lo, hi) FIELD(f, lo, hi, BOUND_FIXED, 0u)
-/* Decoding order (the corpus depends on it): the 7 I/O fields, supply before
- * full scale, then the thresholds. */
-#define IO_FIELDS 7u
-static const param_field_t param_fields[] = {
-    FIXED(io.period_us, 500u, 10000u),
-    FIXED(io.wheel_pulses_per_rev, 1u, 4096u),
-    FIXED(io.wheel_radius_mm, 100u, 2000u),
-    FIXED(io.nose_pulses_per_rev, 1u, 4096u),
-    FIXED(io.nose_radius_mm, 100u, 2000u),
-    FIXED(io.supply_kpa, 1000u, 65535u),                              /* 5 */
-    FIELD(io.pressure_full_scale_kpa, 1000u, 65535u, BOUND_HI_4X, 5u),
-    FIXED(window_periods, 4u, 32u),
-    FIXED(sensor_max_mmps, 50000u, 250000u),
-    FIXED(ref_decel_limit_mmps2, 1000u, 30000u),
-    FIXED(low_speed_mmps, 0u, 30000u),
-    FIXED(spinup_speed_mmps, 1000u, 60000u),
-    FIXED(spinup_ratio_q10, 512u, 1024u),
-    FIXED(spinup_timeout_ms, 0u, 10000u),
-    FIXED(lock_enter_ratio_q10, 102u, 922u),                          /* 14 */
-    FIELD(lock_exit_ratio_q10, 0u, 1024u, BOUND_LO_REF, 14u),
-    FIELD(lock_min_speed_mmps, 1000u, 60000u, BOUND_HI_REF, 10u), /* at most low_speed */
-    FIXED(decel_enter_mmps2, 2000u, 200000u),                         /* 17 */
-    FIELD(decel_exit_mmps2, 0u, 0u, BOUND_HI_BELOW, 17u),
-    FIXED(slip_enter_q10, 10u, 512u),                                 /* 19 */
-    FIELD(slip_exit_q10, 0u, 0u, BOUND_HI_BELOW, 19u),
-    FIXED(drop_ratio_q10, 0u, 1023u),
-    FIXED(drop_rate_kpa_per_s, 1000u, 10000000u),
-    FIXED(release_rate_kpa_per_s, 100u, 1000000u),
-    FIXED(hold_ms, 0u, 1000u),
-    FIXED(reapply_ratio_q10, 0u, 1024u),
-    FIXED(reapply_rate_kpa_per_s, 100u, 1000000u),                    /* 26 */
-    FIELD(apply_rate_kpa_per_s, 0u, 10000000u, BOUND_LO_REF, 26u),
-    FIXED(nose_dead_ms, 1000u, 10000u),
-    FIXED(ref_fault_decel_mmps2, 1000u, 30000u), /* valid only up to ref_decel_limit */
-    FIXED(wheel_dead_ms, 500u, 10000u),
-    FIXED(wheel_over_ratio_q10, 1100u, 2048u),
-};
-#undef FIXED
+#define FIELD(f, t, k, lo, hi, o) \
+    {#f, offsetof(abs_params_t, f), sizeof(t), (uint32_t)(lo), (uint32_t)(hi), K_##k, #o},
+#define IO_ROW(g, f, t, k, lo, hi, o) FIELD(io.f, t, k, lo, hi, io.o)
+#define PARAM_ROW(g, f, t, k, lo, hi, o, ...) FIELD(f, t, k, lo, hi, o)
+/* Decoding order (the corpus depends on it): the table's, I/O first. */
+static const param_field_t param_fields[] = {ABS_IO_TABLE(IO_ROW) ABS_PARAM_TABLE(PARAM_ROW)};
 #undef FIELD
+#undef IO_ROW
+#undef PARAM_ROW
 #define PARAM_FIELDS (sizeof param_fields / sizeof param_fields[0])
+#define IO_COUNT(...) +1u
+#define IO_FIELDS ((size_t)(0u ABS_IO_TABLE(IO_COUNT)))
 
 static uint32_t field_get(const abs_params_t *p, size_t k)
 {
@@ -164,26 +130,57 @@ static void field_set(abs_params_t *p, size_t k, uint32_t v)
     }
 }
 
-/* Fields first..last-1 from the input: inside their documented range (the
- * bounds of the ordered pairs taken from their partner), or raw: any value. */
+/* Index of the row's related field, or PARAM_FIELDS. */
+static size_t other_of(size_t k)
+{
+    for (size_t i = 0; i < PARAM_FIELDS; i++) {
+        if (strcmp(param_fields[i].name, param_fields[k].other) == 0) {
+            return i;
+        }
+    }
+    return PARAM_FIELDS;
+}
+
+/* The row's accepted interval given the current value of its related field
+ * (empty when lo > hi). */
+static void row_bounds(const abs_params_t *p, size_t k, uint64_t *lo, uint64_t *hi)
+{
+    const param_field_t *d = &param_fields[k];
+    const size_t o = other_of(k);
+    const uint64_t ov = o < PARAM_FIELDS ? field_get(p, o) : 0u;
+    *lo = d->lo;
+    *hi = d->hi;
+    switch (d->kind) {
+    case K_MAX: *lo = 0u; break;
+    case K_MIN: *hi = d->size == sizeof(uint16_t) ? 0xFFFFu : 0xFFFFFFFFu; break;
+    case K_LE: *hi = ov; break;
+    case K_GE: *lo = ov; break;
+    case K_LT: /* no value below 0: empty */
+        *lo = ov == 0u ? 1u : 0u;
+        *hi = ov == 0u ? 0u : ov - 1u;
+        break;
+    case K_LE4: *hi = 4u * ov; break;
+    default: break;
+    }
+}
+
+/* Fields first..last-1 from the input: inside their static range, then (a
+ * second pass, in table order, for the relations, which may name a later
+ * field) clamped into what their relation admits; or raw: any value. */
 static void draw_fields(fuzz_bytes_t *b, abs_params_t *p, size_t first, size_t last, int raw)
 {
     for (size_t k = first; k < last; k++) {
         const param_field_t *d = &param_fields[k];
-        if (raw) {
-            field_set(p, k, d->size == sizeof(uint16_t) ? fb_u16(b) : fb_u32(b));
-            continue;
+        field_set(p, k, raw ? (d->size == sizeof(uint16_t) ? fb_u16(b) : fb_u32(b))
+                            : fb_range_u32(b, d->lo, d->hi));
+    }
+    for (size_t k = first; k < last && !raw; k++) {
+        uint64_t lo, hi;
+        row_bounds(p, k, &lo, &hi);
+        const uint64_t v = field_get(p, k);
+        if (lo <= hi && (v < lo || v > hi)) {
+            field_set(p, k, (uint32_t)(v < lo ? lo : hi));
         }
-        const uint32_t ref = field_get(p, d->ref);
-        uint32_t lo = d->lo, hi = d->hi;
-        switch (d->rule) {
-        case BOUND_LO_REF: lo = ref <= hi ? ref : lo; break;
-        case BOUND_HI_BELOW: hi = ref > 0u ? ref - 1u : 0u; break;
-        case BOUND_HI_4X: hi = 4u * ref < hi ? 4u * ref : hi; break;
-        case BOUND_HI_REF: hi = ref < hi ? ref : hi; break;
-        default: break;
-        }
-        field_set(p, k, fb_range_u32(b, lo, hi));
     }
 }
 
@@ -194,36 +191,18 @@ static void break_one_field(fuzz_bytes_t *b, abs_params_t *p)
     field_set(p, k, param_fields[k].size == sizeof(uint16_t) ? fb_u16(b) : fb_u32(b));
 }
 
-FUZZ_ORACLE static int in(uint32_t v, uint32_t lo, uint32_t hi)
-{
-    return v >= lo && v <= hi;
-}
-
-/* The ranges abs_params.h documents, written independently of abs_init. */
+/* SR-11: every row of the table holds. */
 FUZZ_ORACLE static int documented_ranges_hold(const abs_params_t *p)
 {
-    const abs_io_config_t *io = &p->io;
-    return in(io->period_us, 500u, 10000u) && in(io->wheel_pulses_per_rev, 1u, 4096u) &&
-           in(io->nose_pulses_per_rev, 1u, 4096u) && in(io->wheel_radius_mm, 100u, 2000u) &&
-           in(io->nose_radius_mm, 100u, 2000u) && in(io->pressure_full_scale_kpa, 1000u, 65535u) &&
-           in(io->supply_kpa, 1000u, 65535u) &&
-           (uint32_t)io->pressure_full_scale_kpa <= 4u * (uint32_t)io->supply_kpa &&
-           in(p->window_periods, 4u, 32u) && in(p->sensor_max_mmps, 50000u, 250000u) &&
-           in(p->ref_decel_limit_mmps2, 1000u, 30000u) && p->low_speed_mmps <= 30000u &&
-           in(p->spinup_speed_mmps, 1000u, 60000u) && in(p->spinup_ratio_q10, 512u, 1024u) &&
-           p->spinup_timeout_ms <= 10000u && in(p->lock_enter_ratio_q10, 102u, 922u) &&
-           in(p->lock_exit_ratio_q10, p->lock_enter_ratio_q10, 1024u) &&
-           in(p->lock_min_speed_mmps, 1000u, p->low_speed_mmps) &&
-           in(p->decel_enter_mmps2, 2000u, 200000u) &&
-           p->decel_exit_mmps2 < p->decel_enter_mmps2 && in(p->slip_enter_q10, 10u, 512u) &&
-           p->slip_exit_q10 < p->slip_enter_q10 && p->drop_ratio_q10 <= 1023u &&
-           in(p->drop_rate_kpa_per_s, 1000u, 10000000u) &&
-           in(p->release_rate_kpa_per_s, 100u, 1000000u) && p->hold_ms <= 1000u &&
-           p->reapply_ratio_q10 <= 1024u && in(p->reapply_rate_kpa_per_s, 100u, 1000000u) &&
-           in(p->apply_rate_kpa_per_s, p->reapply_rate_kpa_per_s, 10000000u) &&
-           in(p->nose_dead_ms, 1000u, 10000u) &&
-           in(p->ref_fault_decel_mmps2, 1000u, p->ref_decel_limit_mmps2) &&
-           in(p->wheel_dead_ms, 500u, 10000u) && in(p->wheel_over_ratio_q10, 1100u, 2048u);
+    for (size_t k = 0; k < PARAM_FIELDS; k++) {
+        uint64_t lo, hi;
+        row_bounds(p, k, &lo, &hi);
+        const uint64_t v = field_get(p, k);
+        if (v < lo || v > hi) {
+            return 0;
+        }
+    }
+    return 1;
 }
 
 /* SR-11 quantization, recomputed in doubles from the I/O geometry (not from

@@ -6,21 +6,19 @@
 #define TWO_PI_E6 6283185ull /* 2 pi * 1e6, for integer scale derivation */
 #define US_PER_S 1000000ull
 
+/* The ranges are the rows of abs_param_table.h; the host names the
+ * offending key and its range in SI (src/sim/abs_config.c). */
 static const char *const abs_param_texts[ABS_PARAM_COUNT] = {
     "parameters valid",
-    "io: period_us 500..10000, pulses_per_rev 1..4096, radius_mm 100..2000, "
-    "pressure_full_scale_kpa and supply_kpa 1000..65535 with full scale <= 4 x supply",
-    "window_periods must be 4..32",
-    "sensor_max 50..250 m/s, ref_decel_limit 1..30 m/s2, ref_fault_decel 1 m/s2..ref_decel_limit, "
-    "nose_dead 1..10 s, wheel_dead 0.5..10 s, low_speed up to 30 m/s, spinup_speed 1..60 m/s, "
-    "lock_min_speed 1 m/s..low_speed",
+    "io (control period, sensor teeth, radii, pressure spans) out of range (abs_param_table.h)",
+    "window_periods out of range (abs_param_table.h)",
+    "speed group (sensor max, reference ramps, dead times, low/spin-up/lock speeds) out of range",
     "derived speed scale out of 32-bit range (teeth, radius or period too extreme)",
-    "spinup_ratio 0.5..1.0, spinup_timeout 0..10 s",
-    "lock_enter_ratio 0.1..0.9, lock_exit_ratio between it and 1.0, wheel_over_ratio 1.07..2.0",
-    "decel_enter 2..200 m/s2 and decel_exit below it",
-    "slip_enter 0.01..0.5 and slip_exit below it",
-    "drop_ratio 0..0.999, reapply_ratio 0..1, hold 0..1 s, rates 100 kPa/s..10 GPa/s "
-    "with apply >= reapply",
+    "spin-up ratio or timeout out of range (abs_param_table.h)",
+    "lock ratios or wheel over-speed ratio out of range or not ordered (abs_param_table.h)",
+    "deceleration band out of range or not ordered (abs_param_table.h)",
+    "slip band out of range or not ordered (abs_param_table.h)",
+    "pressure ratios, rates or hold time out of range or not ordered (abs_param_table.h)",
     "sensor quantization too coarse for the detectors: need 4 x (deceleration of one wheel "
     "pulse over the window) <= decel_enter and 2 x it < decel_enter - decel_exit, the windowed "
     "speed of one pulse <= lock_enter_ratio x lock_min_speed / 4 and <= spinup_speed / 4, and "
@@ -44,6 +42,14 @@ static int in_range_u32(uint32_t v, uint32_t lo, uint32_t hi)
     return (v >= lo && v <= hi) ? 1 : 0;
 }
 
+/* The rows of abs_param_table.h as C conditions over s (ABS_C_<kind>). */
+#define ABS_C_ROW(s, g, f, t, k, lo, hi, o) ABS_C_##k(s, f, lo, hi, o)
+#define ABS_C_IO_ROW(g, f, t, k, lo, hi, o) ABS_C_ROW(io, g, f, t, k, lo, hi, o)
+#define ABS_C_SPEED_ROW(g, f, t, k, lo, hi, o, ...) ABS_IF_SPEED_##g(ABS_C_ROW(p, g, f, t, k, lo, hi, o))
+/* a row outside the speed group: its group's code when it fails */
+#define ABS_C_OTHER_CHECK(g, f, t, k, lo, hi, o, ...) \
+    ABS_IF_NOT_SPEED_##g(if (!(ABS_C_ROW(p, g, f, t, k, lo, hi, o) 1)) { return ABS_PARAM_##g; })
+
 /*@ requires \valid_read(io);
     assigns \nothing;
     ensures \result == ABS_PARAM_OK || \result == ABS_PARAM_IO;
@@ -51,17 +57,7 @@ static int in_range_u32(uint32_t v, uint32_t lo, uint32_t hi)
 */
 static int check_io(const abs_io_config_t *io)
 {
-    if (!in_range_u32(io->period_us, 500u, 10000u) ||
-        !in_range_u32(io->wheel_pulses_per_rev, 1u, 4096u) ||
-        !in_range_u32(io->nose_pulses_per_rev, 1u, 4096u) ||
-        !in_range_u32(io->wheel_radius_mm, 100u, 2000u) ||
-        !in_range_u32(io->nose_radius_mm, 100u, 2000u) ||
-        !in_range_u32(io->pressure_full_scale_kpa, 1000u, 65535u) ||
-        !in_range_u32(io->supply_kpa, 1000u, 65535u) ||
-        (uint32_t)io->pressure_full_scale_kpa > 4u * (uint32_t)io->supply_kpa) {
-        return ABS_PARAM_IO;
-    }
-    return ABS_PARAM_OK;
+    return (ABS_IO_TABLE(ABS_C_IO_ROW) 1) ? ABS_PARAM_OK : ABS_PARAM_IO;
 }
 
 /* The speed group on its own: each range condition adds the path of the
@@ -73,19 +69,11 @@ static int check_io(const abs_io_config_t *io)
 */
 static int speed_params_ok(const abs_params_t *p)
 {
-    if (!in_range_u32(p->sensor_max_mmps, 50000u, 250000u) ||
-        !in_range_u32(p->ref_decel_limit_mmps2, 1000u, 30000u) ||
-        !in_range_u32(p->ref_fault_decel_mmps2, 1000u, p->ref_decel_limit_mmps2) ||
-        !in_range_u32(p->nose_dead_ms, 1000u, 10000u) ||
-        !in_range_u32(p->wheel_dead_ms, 500u, 10000u) ||
-        p->low_speed_mmps > 30000u ||
-        !in_range_u32(p->spinup_speed_mmps, 1000u, 60000u) ||
-        !in_range_u32(p->lock_min_speed_mmps, 1000u, p->low_speed_mmps)) {
-        return 0;
-    }
-    return 1;
+    return (ABS_PARAM_TABLE(ABS_C_SPEED_ROW) 1) ? 1 : 0;
 }
 
+/* The other groups, row by row in table order: the first failing row's
+ * group is the result. */
 /*@ requires \valid_read(p);
     assigns \nothing;
     ensures 0 <= \result < ABS_PARAM_COUNT && \result != ABS_PARAM_IO && \result != ABS_PARAM_SCALING;
@@ -93,34 +81,10 @@ static int speed_params_ok(const abs_params_t *p)
 */
 static int check_thresholds(const abs_params_t *p)
 {
-    if (!in_range_u32(p->window_periods, 4u, ABS_WINDOW_MAX)) {
-        return ABS_PARAM_WINDOW;
-    }
     if (speed_params_ok(p) == 0) {
         return ABS_PARAM_SPEED;
     }
-    if (!in_range_u32(p->spinup_ratio_q10, 512u, 1024u) || p->spinup_timeout_ms > 10000u) {
-        return ABS_PARAM_SPINUP;
-    }
-    if (!in_range_u32(p->lock_enter_ratio_q10, 102u, 922u) ||
-        !in_range_u32(p->lock_exit_ratio_q10, p->lock_enter_ratio_q10, 1024u) ||
-        !in_range_u32(p->wheel_over_ratio_q10, 1100u, 2048u)) {
-        return ABS_PARAM_LOCK;
-    }
-    if (!in_range_u32(p->decel_enter_mmps2, 2000u, 200000u) ||
-        p->decel_exit_mmps2 >= p->decel_enter_mmps2) {
-        return ABS_PARAM_DECEL;
-    }
-    if (!in_range_u32(p->slip_enter_q10, 10u, 512u) || p->slip_exit_q10 >= p->slip_enter_q10) {
-        return ABS_PARAM_SLIP;
-    }
-    if (p->drop_ratio_q10 > 1023u || p->reapply_ratio_q10 > 1024u || p->hold_ms > 1000u ||
-        !in_range_u32(p->drop_rate_kpa_per_s, 1000u, 10000000u) ||
-        !in_range_u32(p->release_rate_kpa_per_s, 100u, 1000000u) ||
-        !in_range_u32(p->reapply_rate_kpa_per_s, 100u, 1000000u) ||
-        !in_range_u32(p->apply_rate_kpa_per_s, p->reapply_rate_kpa_per_s, 10000000u)) {
-        return ABS_PARAM_PRESSURE;
-    }
+    ABS_PARAM_TABLE(ABS_C_OTHER_CHECK)
     return ABS_PARAM_OK;
 }
 

@@ -63,25 +63,34 @@ static int check_strut(const check_ctx_t *c, const char *section, const plant_st
     return 0;
 }
 
-/* The I/O limits abs_init enforces (src/controller/abs_init.c), restated
- * here only to name the scenario key; abs_init below stays the authority. */
+/* The I/O limits of abs_init (ABS_IO_TABLE) that a scenario key sets
+ * directly, checked here only to name the key; abs_init stays the authority. */
 static int check_controller_io(const check_ctx_t *c, const scenario_t *sc)
 {
-    if (sc->sim.control_period_s > 0.010 + 1e-12) {
-        return bad(c, "sim", "control_period_s",
-                   "must be at most 0.01 s with abs_unit = on (controller limit)");
+    char msg[160];
+    const double period_max_s = (double)abs_io_limit("period_us")->hi * 1e-6;
+    if (sc->sim.control_period_s > period_max_s + 1e-12) {
+        (void)snprintf(msg, sizeof msg, "must be at most %g s with abs_unit = on (controller limit)",
+                       period_max_s);
+        return bad(c, "sim", "control_period_s", msg);
     }
-    if (sc->io.wheel_pulses_per_rev > 4096) {
-        return bad(c, "io", "wheel_pulses_per_rev",
-                   "must be at most 4096 with abs_unit = on (controller limit)");
+    /* the [io] key and the abs_io_config_t field have the same name */
+    static const char *const teeth[2] = {"wheel_pulses_per_rev", "nose_pulses_per_rev"};
+    const int counts[2] = {sc->io.wheel_pulses_per_rev, sc->io.nose_pulses_per_rev};
+    for (size_t i = 0; i < 2; i++) {
+        const long hi = abs_io_limit(teeth[i])->hi;
+        if (counts[i] > hi) {
+            (void)snprintf(msg, sizeof msg,
+                           "must be at most %ld with abs_unit = on (controller limit)", hi);
+            return bad(c, "io", teeth[i], msg);
+        }
     }
-    if (sc->io.nose_pulses_per_rev > 4096) {
-        return bad(c, "io", "nose_pulses_per_rev",
-                   "must be at most 4096 with abs_unit = on (controller limit)");
-    }
-    if (sc->io.pressure_full_scale_pa > 4.0 * sc->plant.hydraulics.supply_pressure_pa) {
-        return bad(c, "io", "pressure_full_scale_pa",
-                   "must be at most 4 x [hydraulics] supply_pressure_pa with abs_unit = on");
+    if (sc->io.pressure_full_scale_pa >
+        (double)ABS_IO_SPAN_PER_SUPPLY * sc->plant.hydraulics.supply_pressure_pa) {
+        (void)snprintf(msg, sizeof msg,
+                       "must be at most %d x [hydraulics] supply_pressure_pa with abs_unit = on",
+                       ABS_IO_SPAN_PER_SUPPLY);
+        return bad(c, "io", "pressure_full_scale_pa", msg);
     }
     return 0;
 }
@@ -143,6 +152,12 @@ static int check_with_models(const check_ctx_t *c, const scenario_t *sc)
         return bad(c, keys[k][0], keys[k][1], msg);
     }
     if (arc != 0) {
+        /* a broken relation between two [abs] keys: name the first */
+        char msg[256];
+        const abs_config_key_t *k = abs_config_first_violation(&abs, msg, sizeof msg);
+        if (k != NULL) {
+            return bad(c, "abs", k->name, msg);
+        }
         (void)snprintf(c->err, c->err_len, "%s: [abs]: parameters inconsistent: %s", c->path,
                        abs_param_error_text(arc));
         return -1;

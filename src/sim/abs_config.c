@@ -7,64 +7,33 @@
 
 #include "value_parse.h"
 
-#define U16(f) offsetof(abs_params_t, f), ABS_FIELD_U16
-#define U32(f) offsetof(abs_params_t, f), ABS_FIELD_U32
+#define ABS_FIELD_TYPE_uint16_t ABS_FIELD_U16
+#define ABS_FIELD_TYPE_uint32_t ABS_FIELD_U32
+#define ABS_KIND_RANGE ABS_REL_NONE
+#define ABS_KIND_MAX ABS_REL_NONE
+#define ABS_KIND_LE ABS_REL_LE
+#define ABS_KIND_GE ABS_REL_GE
+#define ABS_KIND_LT ABS_REL_LT
+/* One key per row of src/controller/abs_param_table.h, SI = field / to_field. */
+#define ABS_CONFIG_KEY(g, f, t, k, lo, hi, o, def, key, unit, to_field, text)                  \
+    {key,  unit, (double)(def) / (to_field), (double)(lo) / (to_field), (double)(hi) / (to_field), \
+     to_field, offsetof(abs_params_t, f), ABS_FIELD_TYPE_##t, ABS_KIND_##k, #f, #o, text},
 
-/* Ranges equal the ones abs_init accepts (src/controller/abs_init.c). */
-const abs_config_key_t abs_config_keys[] = {
-    {"window_periods", "periods", 8, 4, 32, 1, U16(window_periods),
-     "speed/deceleration estimation window, control periods"},
-    {"sensor_max_mps", "m/s", 150, 50, 250, 1000, U32(sensor_max_mmps),
-     "pulse counts above this speed are out of range (sensor fault)"},
-    {"ref_decel_limit_mps2", "m/s2", 8, 1, 30, 1000, U32(ref_decel_limit_mmps2),
-     "fastest fall of the reference speed when the nose wheel reads lower (de-rotation, fault)"},
-    {"ref_fault_decel_mps2", "m/s2", 4, 1, 30, 1000, U32(ref_fault_decel_mmps2),
-     "fastest fall of the reference speed once the nose sensor has failed (<= ref_decel_limit_mps2)"},
-    {"nose_dead_s", "s", 5, 1, 10, 1000, U16(nose_dead_ms),
-     "nose sensor declared failed after no pulse for this long on the ground at spin-up speed"},
-    {"wheel_dead_s", "s", 2, 0.5, 10, 1000, U16(wheel_dead_ms),
-     "wheel sensor declared failed after reading locked (or faster than the nose wheel) this long "
-     "on the ground with the unit armed: WHEEL fault, manual braking"},
-    {"wheel_over_ratio", "-", 1.25, 1.075, 2.0, 1024, U16(wheel_over_ratio_q10),
-     "a wheel reading faster than this multiple of the nose-wheel speed is implausible"},
-    {"low_speed_mps", "m/s", 5, 1, 30, 1000, U32(low_speed_mmps),
-     "below this reference speed the pedal passes through unmodulated (>= lock_min_speed_mps)"},
-    {"spinup_speed_mps", "m/s", 15, 1, 60, 1000, U32(spinup_speed_mmps),
-     "wheel speed that counts as spun up (2E ends)"},
-    {"spinup_ratio", "-", 0.8, 0.5, 1.0, 1024, U16(spinup_ratio_q10),
-     "spin-up also needs wheel speed >= this fraction of the reference"},
-    {"spinup_timeout_s", "s", 3, 0, 10, 1000, U16(spinup_timeout_ms),
-     "spin-up assumed this long after weight on wheels"},
-    {"lock_enter_ratio", "-", 0.3, 0.1, 0.9, 1024, U16(lock_enter_ratio_q10),
-     "3E locked wheel: wheel speed below this fraction of the reference"},
-    {"lock_exit_ratio", "-", 0.7, 0.1, 1.0, 1024, U16(lock_exit_ratio_q10),
-     "3E ends when wheel speed is back above this fraction (>= lock_enter_ratio)"},
-    {"lock_min_speed_mps", "m/s", 5, 1, 30, 1000, U32(lock_min_speed_mmps),
-     "3E only while the reference speed is at least this (<= low_speed_mps: no band where the "
-     "unit modulates without lock detection)"},
-    {"decel_enter_mps2", "m/s2", 40, 2, 200, 1000, U32(decel_enter_mmps2),
-     "4E skid flag set at wheel-surface deceleration >= this"},
-    {"decel_exit_mps2", "m/s2", 15, 0, 199, 1000, U32(decel_exit_mmps2),
-     "4E skid flag cleared below this (< decel_enter_mps2)"},
-    {"slip_enter", "-", 0.15, 0.01, 0.5, 1024, U16(slip_enter_q10),
-     "5E skid flag set at slip >= this"},
-    {"slip_exit", "-", 0.10, 0, 0.49, 1024, U16(slip_exit_q10),
-     "5E skid flag cleared below this (< slip_enter)"},
-    {"drop_ratio", "-", 0.85, 0, 0.999, 1024, U16(drop_ratio_q10),
-     "6E initial pressure: this fraction of the pressure at skid onset"},
-    {"drop_rate_pa_per_s", "Pa/s", 1e9, 1e6, 1e10, 1e-3, U32(drop_rate_kpa_per_s),
-     "4E/5E/6E fast release rate towards the initial pressure"},
-    {"release_rate_pa_per_s", "Pa/s", 1e7, 1e5, 1e9, 1e-3, U32(release_rate_kpa_per_s),
-     "7E slow release rate while the skid persists"},
-    {"hold_s", "s", 0.01, 0, 1, 1000, U16(hold_ms),
-     "8E hold time after the skid clears"},
-    {"reapply_ratio", "-", 0.95, 0, 1, 1024, U16(reapply_ratio_q10),
-     "9E target: this fraction of the pressure at skid onset"},
-    {"reapply_rate_pa_per_s", "Pa/s", 1.5e7, 1e5, 1e9, 1e-3, U32(reapply_rate_kpa_per_s),
-     "9E slow re-apply rate"},
-    {"apply_rate_pa_per_s", "Pa/s", 3e7, 1e5, 1e10, 1e-3, U32(apply_rate_kpa_per_s),
-     "10E apply rate towards pilot demand (>= reapply_rate_pa_per_s)"},
-};
+const abs_config_key_t abs_config_keys[] = {ABS_PARAM_TABLE(ABS_CONFIG_KEY)};
+#define ABS_IO_LIMIT(g, f, t, k, lo, hi, o) {#f, lo, hi},
+const abs_io_limit_t abs_io_limits[] = {ABS_IO_TABLE(ABS_IO_LIMIT)};
+const size_t abs_io_limit_count = sizeof abs_io_limits / sizeof abs_io_limits[0];
+
+const abs_io_limit_t *abs_io_limit(const char *field)
+{
+    for (size_t i = 0; i < abs_io_limit_count; i++) {
+        if (strcmp(abs_io_limits[i].field, field) == 0) {
+            return &abs_io_limits[i];
+        }
+    }
+    return NULL;
+}
+
 const size_t abs_config_key_count = sizeof abs_config_keys / sizeof abs_config_keys[0];
 
 static const abs_config_key_t *find_key(const char *key)
@@ -123,4 +92,40 @@ double abs_config_get(const abs_params_t *p, const abs_config_key_t *k)
         f = (double)u;
     }
     return f / k->to_field;
+}
+
+static const abs_config_key_t *find_field(const char *field)
+{
+    for (size_t i = 0; i < abs_config_key_count; i++) {
+        if (strcmp(abs_config_keys[i].field, field) == 0) {
+            return &abs_config_keys[i];
+        }
+    }
+    return NULL;
+}
+
+const abs_config_key_t *abs_config_first_violation(const abs_params_t *p, char *err,
+                                                   size_t err_len)
+{
+    for (size_t i = 0; i < abs_config_key_count; i++) {
+        const abs_config_key_t *k = &abs_config_keys[i];
+        const abs_config_key_t *o = k->rel == ABS_REL_NONE ? NULL : find_field(k->other);
+        if (o == NULL) {
+            continue;
+        }
+        /* compare the fields (exact), report in SI */
+        const double f = abs_config_get(p, k) * k->to_field;
+        const double of = abs_config_get(p, o) * o->to_field;
+        const int ok = k->rel == ABS_REL_LE ? f <= of : (k->rel == ABS_REL_GE ? f >= of : f < of);
+        if (!ok) {
+            const char *ku = strcmp(k->unit, "-") == 0 ? "" : k->unit;
+            const char *ou = strcmp(o->unit, "-") == 0 ? "" : o->unit;
+            snprintf(err, err_len, "must be %s %s (%g%s%s); it is %g%s%s (as the unit's fixed-point field)",
+                     k->rel == ABS_REL_LE ? "at most" : (k->rel == ABS_REL_GE ? "at least" : "below"),
+                     o->name, abs_config_get(p, o), *ou != '\0' ? " " : "", ou, abs_config_get(p, k),
+                     *ku != '\0' ? " " : "", ku);
+            return k;
+        }
+    }
+    return NULL;
 }

@@ -239,7 +239,10 @@ static void test_more_cross_field_checks(void **state)
                       ":2: [io] wheel_pulses_per_rev: must be at most 4096");
     expect_load_error("[io]\nnose_pulses_per_rev = 5000\n",
                       ":2: [io] nose_pulses_per_rev: must be at most 4096");
-    expect_load_error("[abs]\nslip_enter = 0.1\nslip_exit = 0.12\n", "[abs]: parameters inconsistent");
+    expect_load_error("[abs]\nslip_enter = 0.1\nslip_exit = 0.12\n",
+                      ":3: [abs] slip_exit: must be below slip_enter (0.0996094); it is 0.120117");
+    expect_load_error("[abs]\nlow_speed_mps = 3\nlock_min_speed_mps = 4\n",
+                      ":3: [abs] lock_min_speed_mps: must be at most low_speed_mps (3 m/s)");
     expect_load_error("[scenario]\nname = .hidden\n", "[scenario] name: '.hidden' must not");
     expect_load_error("[scenario]\ndescription = \n", ":2: [scenario] description: value must be 1 to 159 characters");
     char text[200];

@@ -5,6 +5,8 @@ The mutation gate of the controller (make mutants). For each mutant of
 tools/mutants/mutants.tsv, in a scratch copy of the tree under
 build/mutants/<id>/:
 
+  0. HEAD's tree is extracted once (build/mutants/_head): mutants are made
+     from what is committed, never from the working tree;
   1. the mutation is applied (its original text must occur exactly once);
   2. WP proves the changed function, with the settings of the proof part
      that holds it (mk/proof.mk) and the same timeout, in update mode from a
@@ -26,6 +28,7 @@ import argparse
 import concurrent.futures
 import datetime
 import hashlib
+import io
 import json
 import os
 import re
@@ -38,7 +41,6 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 CATALOGUE = os.path.join(ROOT, "tools", "mutants", "mutants.tsv")
 SCRATCH = os.path.join(ROOT, "build", "mutants")
-CTRL = ("src/controller/abs_law.c", "src/controller/abs_init.c", "src/controller/abs_step.c")
 
 
 def make_var(name):
@@ -64,28 +66,37 @@ def read_catalogue():
     return rows
 
 
-def sources_hash():
+def sources_hash(top):
+    """SHA-256 of what the mutants and their proofs read in the tree at top:
+    the controller's C sources and headers and the shared ACSL logic
+    (spec/*.h). make report-check recomputes it (tools/mutants/staleness.py)."""
     h = hashlib.sha256()
     for d in ("src/controller", "spec"):
-        for name in sorted(os.listdir(os.path.join(ROOT, d))):
-            with open(os.path.join(ROOT, d, name), "rb") as fp:
+        for name in sorted(n for n in os.listdir(os.path.join(top, d)) if n.endswith((".c", ".h"))):
+            with open(os.path.join(top, d, name), "rb") as fp:
                 h.update(name.encode() + b"\0" + fp.read())
     return h.hexdigest()
 
 
-def scratch_tree(mid):
-    """A copy of HEAD's tree (git archive) with the working controller, spec
-    and proof configuration, and a scratch copy of the committed cache."""
-    top = os.path.join(SCRATCH, mid)
+def head_tree():
+    """HEAD's tree (git archive) under build/mutants/_head: mutants are made
+    from what is committed, so that the record names what it tested."""
+    top = os.path.join(SCRATCH, "_head")
     shutil.rmtree(top, ignore_errors=True)
     os.makedirs(top)
-    tar = subprocess.run(["git", "-C", ROOT, "archive", "HEAD"], capture_output=True, check=True).stdout
-    import io
+    commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "HEAD"], capture_output=True,
+                            text=True, check=True).stdout.strip()
+    tar = subprocess.run(["git", "-C", ROOT, "archive", commit], capture_output=True, check=True).stdout
     with tarfile.open(fileobj=io.BytesIO(tar)) as t:
         t.extractall(top)
-    for d in ("src/controller", "spec", "proofs/cache/controller"):
-        shutil.rmtree(os.path.join(top, d), ignore_errors=True)
-        shutil.copytree(os.path.join(ROOT, d), os.path.join(top, d))
+    return top, commit
+
+
+def scratch_tree(mid, head):
+    """A copy of HEAD's tree, with its committed cache, for one mutant."""
+    top = os.path.join(SCRATCH, mid)
+    shutil.rmtree(top, ignore_errors=True)
+    shutil.copytree(head, top, symlinks=True)
     return top
 
 
@@ -105,7 +116,7 @@ def prove(top, m, settings):
     extra = ["-wp-no-let"] if fn in settings["nolet"] else []
     report = os.path.join(top, "wp.json")
     cmd = ["frama-c", "-load-module", settings["poll"], "-cpp-extra-args=-Isrc/controller -Ispec",
-           "-wp-fct", fn, *extra, *CTRL, *settings["common"],
+           "-wp-fct", fn, *extra, *settings["srcs"], *settings["common"],
            *settings["sched"],
            "-wp-cache", "update", "-wp-cache-dir", "proofs/cache/controller",
            "-wp-report-json", report]
@@ -138,9 +149,9 @@ def test(top):
     return "killed", "test: " + (", ".join(failed[:4]) if failed else (run.stdout + run.stderr)[-300:])
 
 
-def run_one(m, settings):
+def run_one(m, settings, head):
     start = time.time()
-    top = scratch_tree(m["id"])
+    top = scratch_tree(m["id"], head)
     apply(top, m)
     verdict, proof_note = prove(top, m, settings)
     killer = proof_note
@@ -169,10 +180,12 @@ def main():
     settings = {"common": make_var("WP_COMMON").split(),
                 "nolet": set(make_var("PROOF_controller_NOLET").split()),
                 "poll": os.path.join(ROOT, make_var("WP_POLL_CMXS")),
-                "sched": make_var("PROOF_controller_offline_SCHED").split()}
+                "sched": make_var("PROOF_controller_offline_SCHED").split(),
+                "srcs": make_var("PROOF_controller_SRCS").split()}
+    head, commit = head_tree()
     results = []
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        futs = {pool.submit(run_one, m, settings): m for m in rows}
+        futs = {pool.submit(run_one, m, settings, head): m for m in rows}
         for fut in concurrent.futures.as_completed(futs):
             r = fut.result()
             results.append(r)
@@ -184,9 +197,7 @@ def main():
     killed = sum(r["verdict"] == "killed" for r in results)
     by_proof = sum(r["killed_by"] == "proof" for r in results)
     live = len(results) - equivalent
-    commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "HEAD"], capture_output=True,
-                            text=True).stdout.strip()
-    record = {"commit": commit, "controller_sources_sha256": sources_hash(),
+    record = {"commit": commit, "controller_sources_sha256": sources_hash(head),
               "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
               "mutants": len(results), "equivalent": equivalent, "killed": killed,
               "killed_by_proof": by_proof, "score": (killed / live) if live else 1.0,
