@@ -245,6 +245,19 @@ const key_desc_t scenario_keys[] = {
     KD("faults", "main_sensor_fail_time_s", offsetof(scenario_file_t, sc.faults.main_sensor_fail_time_s), "s", -1, 1000, "main-wheel sensor dead from this time (< 0 = never)"),
     KD("faults", "pressure_saturate_time_s", offsetof(scenario_file_t, sc.faults.pressure_saturate_time_s), "s", -1, 1000, "pressure ADC stuck at 1023 from this time (< 0 = never)"),
     KD("faults", "abs_switch_off_time_s", offsetof(scenario_file_t, sc.faults.abs_switch_off_time_s), "s", -1, 1000, "crew switches antiskid off at this time (< 0 = never)"),
+    KD("faults", "main_sensor_stuck_time_s", offsetof(scenario_file_t, sc.faults.main_sensor_stuck_time_s), "s", -1, 1000, "main-wheel pulse count frozen at its last value from this time (FM-02; < 0 = never)"),
+    KD("faults", "nose_sensor_stuck_time_s", offsetof(scenario_file_t, sc.faults.nose_sensor_stuck_time_s), "s", -1, 1000, "nose-wheel pulse count frozen at its last value from this time (FM-08; < 0 = never)"),
+    KD("faults", "pressure_zero_time_s", offsetof(scenario_file_t, sc.faults.pressure_zero_time_s), "s", -1, 1000, "pressure ADC reads 0 from this time (FM-10; < 0 = never)"),
+    KD("faults", "pressure_stuck_time_s", offsetof(scenario_file_t, sc.faults.pressure_stuck_time_s), "s", -1, 1000, "pressure ADC frozen at its last value from this time (FM-13; < 0 = never)"),
+    KD("faults", "pedal_stuck_time_s", offsetof(scenario_file_t, sc.faults.pedal_stuck_time_s), "s", -1, 1000, "pedal ADC frozen at its last value from this time (FM-14; < 0 = never)"),
+    KD("faults", "wow_stuck_air_time_s", offsetof(scenario_file_t, sc.faults.wow_stuck_air_time_s), "s", -1, 1000, "WOW discrete reads air (0) from this time (FM-18; < 0 = never)"),
+    KD("faults", "wow_stuck_ground_time_s", offsetof(scenario_file_t, sc.faults.wow_stuck_ground_time_s), "s", -1, 1000, "WOW discrete reads ground (1) from this time (FM-19; < 0 = never)"),
+    KD("faults", "valve_stuck_time_s", offsetof(scenario_file_t, sc.faults.valve_stuck_time_s), "s", -1, 1000, "servo valve holds the pressure command of the last period from this time (FM-24; < 0 = never)"),
+    KD("faults", "valve_open_time_s", offsetof(scenario_file_t, sc.faults.valve_open_time_s), "s", -1, 1000, "servo valve stuck open to supply from this time (FM-25; < 0 = never)"),
+    KD("faults", "valve_closed_time_s", offsetof(scenario_file_t, sc.faults.valve_closed_time_s), "s", -1, 1000, "servo valve stuck closed to return from this time (FM-26; < 0 = never)"),
+    KD("faults", "missed_period_time_s", offsetof(scenario_file_t, sc.faults.missed_period_time_s), "s", -1, 1000, "the unit misses the first control period at or after this time: the valve keeps its command, the next frame counts two periods of pulses (FM-35; < 0 = never)"),
+    KD("faults", "unit_reset_time_s", offsetof(scenario_file_t, sc.faults.unit_reset_time_s), "s", -1, 1000, "the unit is reset (abs_init) at the first control period at or after this time (FM-36; < 0 = never)"),
+    KD("faults", "inop_stuck_off_time_s", offsetof(scenario_file_t, sc.faults.inop_stuck_off_time_s), "s", -1, 1000, "the antiskid-inop annunciation reads off from this time, whatever the unit drives (FM-39; < 0 = never)"),
     /* END GENERATED ROWS */
 };
 

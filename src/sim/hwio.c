@@ -11,6 +11,7 @@ void hwio_init(hwio_state_t *h, const plant_state_t *s)
     h->nose_angle_rad = s->nose_angle_rad;
     h->main_frac = 0.0;
     h->nose_frac = 0.0;
+    h->last = (abs_frame_t){0u, 0u, 0u, 0u, 0u, 0u};
 }
 
 uint16_t hwio_adc10(double v, double full_scale)
@@ -34,9 +35,19 @@ uint16_t hwio_pulses(double d_angle_rad, int pulses_per_rev, double *frac)
     return whole >= 65535.0 ? (uint16_t)65535u : (uint16_t)whole;
 }
 
-static int fault_active(double fail_time_s, double t_s)
+int hwio_fault_active(double fail_time_s, double t_s)
 {
     return fail_time_s >= 0.0 && t_s >= fail_time_s;
+}
+
+/* A transducer's reading with its faults: dead reads 0, stuck holds the
+ * last period's value. */
+static uint16_t reading(uint16_t truth, uint16_t last, double dead_t, double stuck_t, double t)
+{
+    if (hwio_fault_active(dead_t, t)) {
+        return 0u;
+    }
+    return hwio_fault_active(stuck_t, t) ? last : truth;
 }
 
 void hwio_sample(hwio_state_t *h, const scenario_t *sc, const plant_state_t *s,
@@ -49,21 +60,48 @@ void hwio_sample(hwio_state_t *h, const scenario_t *sc, const plant_state_t *s,
                               &h->nose_frac);
     h->main_angle_rad = s->main_angle_rad;
     h->nose_angle_rad = s->nose_angle_rad;
-    out->wheel_pulses = fault_active(f->main_sensor_fail_time_s, t_s) ? 0u : wp;
-    out->nose_pulses = fault_active(f->nose_sensor_fail_time_s, t_s) ? 0u : np;
-    out->brake_pressure_adc = fault_active(f->pressure_saturate_time_s, t_s)
-                                  ? (uint16_t)ABS_ADC_MAX
-                                  : hwio_adc10(s->brake_pressure_pa, sc->io.pressure_full_scale_pa);
-    out->pedal_adc = hwio_adc10(pedal_fraction, 1.0);
-    out->weight_on_wheels = main_stroke_m > sc->io.wow_stroke_m ? 1u : 0u;
+    const abs_frame_t *l = &h->last;
+    out->wheel_pulses =
+        reading(wp, l->wheel_pulses, f->main_sensor_fail_time_s, f->main_sensor_stuck_time_s, t_s);
+    out->nose_pulses =
+        reading(np, l->nose_pulses, f->nose_sensor_fail_time_s, f->nose_sensor_stuck_time_s, t_s);
+    out->brake_pressure_adc =
+        hwio_fault_active(f->pressure_saturate_time_s, t_s)
+            ? (uint16_t)ABS_ADC_MAX
+            : reading(hwio_adc10(s->brake_pressure_pa, sc->io.pressure_full_scale_pa),
+                      l->brake_pressure_adc, f->pressure_zero_time_s, f->pressure_stuck_time_s,
+                      t_s);
+    out->pedal_adc = reading(hwio_adc10(pedal_fraction, 1.0), l->pedal_adc, -1.0,
+                             f->pedal_stuck_time_s, t_s);
+    uint8_t wow = main_stroke_m > sc->io.wow_stroke_m ? 1u : 0u;
+    if (hwio_fault_active(f->wow_stuck_air_time_s, t_s)) {
+        wow = 0u;
+    } else if (hwio_fault_active(f->wow_stuck_ground_time_s, t_s)) {
+        wow = 1u;
+    }
+    out->weight_on_wheels = wow;
     out->abs_switch =
-        (sc->io.abs_switch && !fault_active(f->abs_switch_off_time_s, t_s)) ? 1u : 0u;
+        (sc->io.abs_switch && !hwio_fault_active(f->abs_switch_off_time_s, t_s)) ? 1u : 0u;
+    h->last = *out;
 }
 
 double hwio_valve_command_pa(const scenario_t *sc, uint16_t dac)
 {
     unsigned d = dac > ABS_DAC_MAX ? ABS_DAC_MAX : dac;
     return (double)d / (double)ABS_DAC_MAX * sc->plant.hydraulics.supply_pressure_pa;
+}
+
+double hwio_valve_effective_pa(const scenario_t *sc, double command_pa, double last_pa,
+                               double t_s)
+{
+    const sim_faults_t *f = &sc->faults;
+    if (hwio_fault_active(f->valve_open_time_s, t_s)) {
+        return sc->plant.hydraulics.supply_pressure_pa;
+    }
+    if (hwio_fault_active(f->valve_closed_time_s, t_s)) {
+        return 0.0;
+    }
+    return hwio_fault_active(f->valve_stuck_time_s, t_s) ? last_pa : command_pa;
 }
 
 uint16_t hwio_pedal_to_dac(uint16_t pedal_adc)

@@ -3,7 +3,7 @@
  * 10-bit pressure and pedal ADCs with saturation, wheel-speed pulses per
  * control period with the fractional remainder carried (no pulse is lost),
  * the WOW discrete from main-strut compression, the ABS switch, and the
- * injected faults. Also the DAC -> valve pressure command.
+ * injected sensor, discrete and valve faults (scenario.h sim_faults_t). Also the DAC -> valve pressure command.
  */
 #ifndef SKIDPROOF_HWIO_H
 #define SKIDPROOF_HWIO_H
@@ -17,7 +17,11 @@ typedef struct hwio_state {
     double nose_angle_rad;
     double main_frac;       /* fractional pulse carried to the next period, [0, 1) */
     double nose_frac;
+    abs_frame_t last;       /* the frame of the last period (what "stuck" faults hold) */
 } hwio_state_t;
+
+/* Whether a fault with onset fail_time_s (< 0 = never) is active at t_s. */
+int hwio_fault_active(double fail_time_s, double t_s);
 
 void hwio_init(hwio_state_t *h, const plant_state_t *s);
 
@@ -34,6 +38,12 @@ void hwio_sample(hwio_state_t *h, const scenario_t *sc, const plant_state_t *s,
 
 /* Valve pressure command of a DAC count: d / 4095 * supply, Pa. */
 double hwio_valve_command_pa(const scenario_t *sc, uint16_t dac);
+
+/* The pressure the servo valve drives towards at run time t_s: the unit's
+ * command, or what an injected valve fault (FM-24..26) makes of it;
+ * last_pa is the valve's command of the previous period. */
+double hwio_valve_effective_pa(const scenario_t *sc, double command_pa, double last_pa,
+                               double t_s);
 
 /* abs=off: pedal ADC mapped to the 12-bit DAC, rounded. */
 uint16_t hwio_pedal_to_dac(uint16_t pedal_adc);

@@ -32,10 +32,9 @@ void scenario_default(scenario_t *sc)
     sc->io.wow_stroke_m = 0.02;
     sc->io.abs_switch = 1;
 
-    sc->faults.nose_sensor_fail_time_s = -1.0;
-    sc->faults.main_sensor_fail_time_s = -1.0;
-    sc->faults.pressure_saturate_time_s = -1.0;
-    sc->faults.abs_switch_off_time_s = -1.0;
+#define NO_FAULT(f) sc->faults.f = -1.0;
+    SIM_FAULT_FIELDS(NO_FAULT)
+#undef NO_FAULT
 
     abs_io_config_t io;
     (void)scenario_io_config(sc, &io); /* defaults always fit */

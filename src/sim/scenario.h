@@ -48,13 +48,39 @@ typedef struct sim_io {
     int abs_switch;               /* crew antiskid switch at start: 1 armed, 0 off; default 1 */
 } sim_io_t;
 
-/* Fault injection (src/sim/hwio.c). Sensor failures read zero pulses. */
+/* Fault injection (src/sim/hwio.c, src/sim/sim.c; the failure modes of
+ * spec/fmea.md). Each fault starts at its run time and lasts to the end of
+ * the run (< 0 = never). "Stuck" holds the value of the last period before
+ * the onset. */
 typedef struct sim_faults {
     double nose_sensor_fail_time_s;   /* nose-wheel sensor dead from this time (< 0 = never); default -1 */
     double main_sensor_fail_time_s;   /* main-wheel sensor dead from this time (< 0 = never); default -1 */
     double pressure_saturate_time_s;  /* pressure ADC stuck at 1023 from this time (< 0 = never); default -1 */
     double abs_switch_off_time_s;     /* crew switches antiskid off at this time (< 0 = never); default -1 */
+    double main_sensor_stuck_time_s;  /* main-wheel pulse count frozen at its last value from this time (FM-02; < 0 = never); default -1 */
+    double nose_sensor_stuck_time_s;  /* nose-wheel pulse count frozen at its last value from this time (FM-08; < 0 = never); default -1 */
+    double pressure_zero_time_s;      /* pressure ADC reads 0 from this time (FM-10; < 0 = never); default -1 */
+    double pressure_stuck_time_s;     /* pressure ADC frozen at its last value from this time (FM-13; < 0 = never); default -1 */
+    double pedal_stuck_time_s;        /* pedal ADC frozen at its last value from this time (FM-14; < 0 = never); default -1 */
+    double wow_stuck_air_time_s;      /* WOW discrete reads air (0) from this time (FM-18; < 0 = never); default -1 */
+    double wow_stuck_ground_time_s;   /* WOW discrete reads ground (1) from this time (FM-19; < 0 = never); default -1 */
+    double valve_stuck_time_s;        /* servo valve holds the pressure command of the last period from this time (FM-24; < 0 = never); default -1 */
+    double valve_open_time_s;         /* servo valve stuck open to supply from this time (FM-25; < 0 = never); default -1 */
+    double valve_closed_time_s;       /* servo valve stuck closed to return from this time (FM-26; < 0 = never); default -1 */
+    double missed_period_time_s;      /* the unit misses the first control period at or after this time: the valve keeps its command, the next frame counts two periods of pulses (FM-35; < 0 = never); default -1 */
+    double unit_reset_time_s;         /* the unit is reset (abs_init) at the first control period at or after this time (FM-36; < 0 = never); default -1 */
+    double inop_stuck_off_time_s;     /* the antiskid-inop annunciation reads off from this time, whatever the unit drives (FM-39; < 0 = never); default -1 */
 } sim_faults_t;
+
+/* Every field of sim_faults_t (fault_onset, the FMEA grid); the static
+ * assert in sim.c keeps the list complete. */
+#define SIM_FAULT_FIELDS(X)                                                                \
+    X(nose_sensor_fail_time_s) X(main_sensor_fail_time_s) X(pressure_saturate_time_s)      \
+    X(abs_switch_off_time_s) X(main_sensor_stuck_time_s) X(nose_sensor_stuck_time_s)       \
+    X(pressure_zero_time_s) X(pressure_stuck_time_s) X(pedal_stuck_time_s)                 \
+    X(wow_stuck_air_time_s) X(wow_stuck_ground_time_s) X(valve_stuck_time_s)               \
+    X(valve_open_time_s) X(valve_closed_time_s) X(missed_period_time_s)                    \
+    X(unit_reset_time_s) X(inop_stuck_off_time_s)
 
 /* One run. Fault and pedal times are run times (s since start) unless noted. */
 typedef struct scenario {

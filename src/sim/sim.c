@@ -36,13 +36,21 @@ typedef struct sim_run_ctx {
     double first_fault_t;
     double first_inop_t;
     double annunciated_t; /* first fault or inop at or after the fault onset */
+    int missed_done;      /* the injected missed period (FM-35) has happened */
+    int reset_done;       /* the injected unit reset (FM-36) has happened */
 } sim_run_ctx_t;
+
+#define SIM_FAULT_DOUBLE(f) +1
+_Static_assert(sizeof(sim_faults_t) == (0 SIM_FAULT_FIELDS(SIM_FAULT_DOUBLE)) * sizeof(double),
+               "SIM_FAULT_FIELDS lists every field of sim_faults_t");
+#undef SIM_FAULT_DOUBLE
 
 /* Earliest injected fault of the scenario, -1 if none. */
 static double fault_onset(const sim_faults_t *f)
 {
-    const double t[] = {f->nose_sensor_fail_time_s, f->main_sensor_fail_time_s,
-                        f->pressure_saturate_time_s, f->abs_switch_off_time_s};
+#define SIM_FAULT_TIME(field) f->field,
+    const double t[] = {SIM_FAULT_FIELDS(SIM_FAULT_TIME)};
+#undef SIM_FAULT_TIME
     double first = -1.0;
     for (size_t i = 0; i < sizeof t / sizeof t[0]; ++i) {
         if (t[i] >= 0.0 && (first < 0.0 || t[i] < first)) {
@@ -174,23 +182,40 @@ static void fill_row(const sim_run_ctx_t *c, sim_trace_row_t *r)
     }
 }
 
-/* The unit's decision for the coming period. */
+/* The unit's decision for the coming period, with the injected unit and
+ * valve faults: a missed period (the unit does not run: the valve keeps its
+ * command and the next frame counts two periods of pulses), a reset, a
+ * stuck valve, an annunciation discrete stuck off. */
 static void unit_period(sim_run_ctx_t *c)
 {
     const scenario_t *sc = c->sc;
+    const sim_faults_t *f = &sc->faults;
     abs_frame_t fr;
     double t = c->plant.time_s;
     c->pedal = pedal_fraction_at(&sc->pedal, t, c->plant.main_touchdown_time_s);
+    if (!c->missed_done && hwio_fault_active(f->missed_period_time_s, t)) {
+        c->missed_done = 1;
+        note_annunciation(c, t);
+        return;
+    }
     hwio_sample(&c->hw, sc, &c->plant, c->aux.main_stroke_m, c->pedal, t, &fr);
     c->wow = fr.weight_on_wheels;
     memset(&c->out, 0, sizeof c->out);
     if (sc->abs_unit == SIM_ABS_ON) {
+        if (!c->reset_done && hwio_fault_active(f->unit_reset_time_s, t)) {
+            c->reset_done = 1;
+            (void)abs_init(&c->unit, &c->abs); /* accepted at setup: the same parameters */
+        }
         abs_step(&c->unit, &c->abs, &fr, &c->out);
     } else if (sc->abs_unit == SIM_ABS_OFF) {
         c->out.valve_dac = hwio_pedal_to_dac(fr.pedal_adc);
         c->out.antiskid_inop = 1u;
     }
-    c->valve_cmd_pa = hwio_valve_command_pa(sc, c->out.valve_dac);
+    if (hwio_fault_active(f->inop_stuck_off_time_s, t)) {
+        c->out.antiskid_inop = 0u;
+    }
+    c->valve_cmd_pa = hwio_valve_effective_pa(sc, hwio_valve_command_pa(sc, c->out.valve_dac),
+                                              c->valve_cmd_pa, t);
     note_annunciation(c, t);
 }
 
