@@ -35,6 +35,8 @@ clean:
 # The main job: the default braking campaign and its results table.
 run: $(BIN)
 	./$(BIN) campaign scenarios --out $(BUILD)/campaign
+	@echo "make run: campaign table $(BUILD)/campaign/campaign.csv; per scenario" \
+	  "$(BUILD)/campaign/<name>/summary.json and trace.csv"
 
 # Every test. Fragments add their pieces to CHECK_TARGETS.
 check: $(CHECK_TARGETS)

@@ -3,18 +3,20 @@
 #   campaign: fuzz each harness SECONDS (one job at a time, 2 shared cores),
 #             new inputs into WORK_DIR/NAME (committed corpus read too),
 #             crashes into fuzz/crashes/NAME/; appends one JSON line per
-#             harness to reports/fuzz/history.jsonl and rewrites
-#             reports/fuzz/last_campaign.json (this run + session totals).
+#             harness to $FUZZ_REPORT_DIR/history.jsonl and rewrites
+#             $FUZZ_REPORT_DIR/last_campaign.json (this run + session totals).
 #   merge:    minimize fuzz/corpus/NAME + WORK_DIR/NAME with -merge=1 into
 #             fuzz/corpus/NAME (files named regress-* are always kept).
 #   bench:    exec/s of each harness over its committed corpus (no new
-#             inputs kept), reports/fuzz/bench.json. Measured, not asserted.
+#             inputs kept), $FUZZ_REPORT_DIR/bench.json. Measured, not asserted.
 # Per-harness libFuzzer options: fuzz/NAME/NAME.options ([libfuzzer] key =
 # value lines, the OSS-Fuzz format), dictionary fuzz/dict/NAME.dict if any.
+# FUZZ_REPORT_DIR: where the records go (default build/reports/fuzz; the
+# committed reports/fuzz/ changes only through make records).
 set -u
 mode=$1 secs=$2 bin_dir=$3 work=$4
 shift 4
-report_dir=reports/fuzz
+report_dir=${FUZZ_REPORT_DIR:-build/reports/fuzz}
 mkdir -p "$report_dir" "$work"
 clang_version=$(${FUZZ_CC:-clang-19} --version | head -1)
 

@@ -2,6 +2,10 @@
 SHELL := /bin/bash
 # Fragments (mk/*.mk) append to CHECK_TARGETS the pieces `make check` runs.
 BUILD      ?= build
+# What make check, make report and the proof, coverage, fuzz and mutation
+# targets write: under build/ only. The reviewed records committed under
+# reports/ change only through `make records` (mk/records.mk).
+LIVE_REPORTS := $(BUILD)/reports
 ifeq ($(origin CC),default)
 CC         := gcc
 endif

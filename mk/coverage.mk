@@ -15,7 +15,7 @@
 # each use carries a comment saying why it cannot happen. The coverage
 # build defines SKIDPROOF_COVERAGE (COV_DEFS).
 COV_BUILD   := $(BUILD)/cov
-COV_REPORT  := reports/coverage
+COV_REPORT  := $(LIVE_REPORTS)/coverage
 COV_GATE_CTRL_LINE   ?= 100
 COV_GATE_CTRL_BRANCH ?= 100
 COV_GATE_SRC_LINE    ?= 95

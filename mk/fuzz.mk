@@ -3,14 +3,15 @@
 #
 #   make fuzz FUZZ_SECONDS=N   campaign: each harness N s, one at a time; per
 #                              harness exec/s, features, corpus, crashes;
-#                              reports/fuzz/last_campaign.json (+ history.jsonl)
+#                              build/reports/fuzz/last_campaign.json (+ history.jsonl);
+#                              `make records` commits it to reports/fuzz/
 #   make fuzz-merge            minimize the work corpora into fuzz/corpus/NAME (-merge=1)
 #   make fuzz-replay           every committed corpus file through a plain gcc
 #                              driver (fuzz/replay_main.c) with ASan+UBSan (make check)
 #   make bench-fuzz            exec/s per harness (FUZZ_BENCH_SECONDS each, one core),
 #                              campaign build (ASan+UBSan) and a -O2 build without
 #                              sanitizers, wall-clock and per CPU second, with the
-#                              build and the command; reports/fuzz/bench{,-fast}.json;
+#                              build and the command; build/reports/fuzz/bench{,-fast}.json;
 #                              measured, never asserted (targets: abs_step 100k/s,
 #                              scenario_ini 20k/s)
 # Crashes land in fuzz/crashes/NAME/ (artifact prefix, not committed); curated
@@ -101,7 +102,8 @@ $(foreach n,$(FUZZ_NAMES),$(eval $(call fuzz_fast_rules,$(n))))
 fuzz-build: $(FUZZ_BINS)
 
 # The campaign runs a copy of the script: editing it meanwhile is safe.
-FUZZ_RUN = cp fuzz/run_campaign.sh $(FUZZ_BUILD)/run_campaign.sh && $(FUZZ_BUILD)/run_campaign.sh
+FUZZ_RUN = cp fuzz/run_campaign.sh $(FUZZ_BUILD)/run_campaign.sh && \
+           FUZZ_REPORT_DIR=$(LIVE_REPORTS)/fuzz $(FUZZ_BUILD)/run_campaign.sh
 
 fuzz: $(FUZZ_BINS)
 	$(FUZZ_RUN) campaign $(FUZZ_SECONDS) $(FUZZ_BUILD) $(FUZZ_WORK) $(FUZZ_NAMES)
@@ -117,9 +119,9 @@ fuzz-replay: $(REPLAY_BINS)
 
 bench-fuzz: $(FUZZ_BINS) $(FUZZ_FAST_BINS)
 	cp fuzz/run_campaign.sh $(FUZZ_BUILD)/run_campaign.sh
-	BENCH_BUILD="asan+ubsan: $(FUZZ_CC) -O1 -fsanitize=fuzzer,address,undefined (the campaign build)" \
+	FUZZ_REPORT_DIR=$(LIVE_REPORTS)/fuzz BENCH_BUILD="asan+ubsan: $(FUZZ_CC) -O1 -fsanitize=fuzzer,address,undefined (the campaign build)" \
 	  $(FUZZ_BUILD)/run_campaign.sh bench $(FUZZ_BENCH_SECONDS) $(FUZZ_BUILD) $(FUZZ_WORK) $(FUZZ_NAMES)
-	BENCH_TAG=fast BENCH_BUILD="plain: $(FUZZ_CC) -O2 -fsanitize=fuzzer, no ASan/UBSan" \
+	FUZZ_REPORT_DIR=$(LIVE_REPORTS)/fuzz BENCH_TAG=fast BENCH_BUILD="plain: $(FUZZ_CC) -O2 -fsanitize=fuzzer, no ASan/UBSan" \
 	  $(FUZZ_BUILD)/run_campaign.sh bench $(FUZZ_BENCH_SECONDS) $(FUZZ_FAST_BUILD) $(FUZZ_WORK) $(FUZZ_NAMES)
 
 ifdef BENCH_TARGETS

@@ -15,7 +15,7 @@ MCDC_PROFDATA ?= llvm-profdata-19
 MCDC_COV      ?= llvm-cov-19
 MCDC_GATE     ?= 100
 MCDC_BUILD    := $(BUILD)/mcdc
-MCDC_REPORT   := reports/coverage
+MCDC_REPORT   := $(LIVE_REPORTS)/coverage
 MCDC_FLAGS    := -fprofile-instr-generate -fcoverage-mapping -fcoverage-mcdc
 MCDC_CFLAGS   := $(CSTD) -O0 -g -DSKIDPROOF_COVERAGE=1 # NEVER()/ALWAYS() as in mk/coverage.mk
 MCDC_OBJS     := $(patsubst %.c,$(MCDC_BUILD)/obj/%.o,$(CTRL_SRCS))

@@ -2,7 +2,7 @@
 # correct). tools/mutants/mutants.tsv is the reviewed catalogue; each mutant
 # is proved (WP on the changed function, from a scratch copy of the
 # committed cache) and then tested, in build/mutants/<id>/. The record,
-# reports/mutants/mutants.json, is evidence: it names the commit and the
+# build/reports/mutants/mutants.json (make records commits it to reports/mutants/), is evidence: it names the commit and the
 # hash of the controller sources it was made from.
 #
 #   make mutants                   every mutant, two at a time

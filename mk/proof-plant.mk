@@ -132,4 +132,4 @@ proof-replay:
 EACSL_OBJS := $(filter-out $(BUILD)/obj/src/plant/%,$(LIB_OBJS)) $(CLI_OBJS)
 .PHONY: eacsl
 eacsl: $(EACSL_OBJS)
-	@proofs/plant/eacsl/eacsl-run $(BUILD)/eacsl reports/eacsl $(EACSL_OBJS)
+	@proofs/plant/eacsl/eacsl-run $(BUILD)/eacsl $(LIVE_REPORTS)/eacsl $(EACSL_OBJS)

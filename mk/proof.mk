@@ -12,7 +12,7 @@
 # and add <m> to PROOF_MODULES (from another fragment, e.g. mk/proof-plant.mk).
 
 PROOF_DIR     := proofs
-PROOF_REPORTS := reports/proofs
+PROOF_REPORTS := $(LIVE_REPORTS)/proofs
 PROOF_CACHE   := $(PROOF_DIR)/cache
 export WHY3CONFIG := $(CURDIR)/$(PROOF_DIR)/why3.conf
 

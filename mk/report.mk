@@ -4,8 +4,8 @@
 #                      goal or failed test
 # Both re-run what the package is drawn from: tests (JUnit XML), proof
 # replay, coverage and the braking campaign (traces for the figures).
-EVIDENCE_DIR := reports/evidence
-EVIDENCE     := python3 tools/evidence/evidence.py --out $(EVIDENCE_DIR) --build $(BUILD) \
+EVIDENCE_DIR := $(LIVE_REPORTS)/evidence
+EVIDENCE     := python3 tools/evidence/evidence.py --out $(EVIDENCE_DIR) --build $(BUILD) --reports $(LIVE_REPORTS) \
                 --campaign $(BUILD)/campaign --cflags "$(CFLAGS)"
 
 .PHONY: report report-check report-inputs report-campaign
@@ -24,7 +24,9 @@ report-inputs: $(BIN)
 report: report-inputs
 	$(EVIDENCE)
 
-# the mutation record must be made from the current controller sources
+# every committed record must describe the current sources (make records),
+# and the mutation record must kill every non-equivalent mutant
 report-check: report-inputs
 	$(EVIDENCE) --check
+	tools/records.py check
 	tools/mutants/staleness.py

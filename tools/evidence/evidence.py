@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Build the certification-style evidence package under reports/evidence/.
+"""Build the certification-style evidence package under build/reports/evidence/.
 
 Usage: evidence.py [--root DIR] [--out DIR] [--build DIR] [--campaign DIR]
                    [--cflags FLAGS] [--check]
@@ -94,15 +94,20 @@ class Evidence:
         self.unit_tests = sources.scan_tests(r, "tests/unit")
         self.loop_tests = sources.scan_tests(r, "tests/scenario")
         self.scen_tags = sources.scan_scenarios(r)
-        self.goals = results.wp_goals(r / "reports/proofs")
-        self.proof_lines = results.proof_summaries(r / "reports/proofs")
+        # this run's results (build/reports); the fuzz campaign, which make
+        # check does not run, falls back to its committed record
+        self.live = pathlib.Path(args.reports).resolve()
+        lv = self.live
+        self.goals = results.wp_goals(lv / "proofs")
+        self.proof_lines = results.proof_summaries(lv / "proofs")
         self.junit = results.junit(self.build / "junit")
         self.lcov = results.lcov_functions(self.build / "cov/lcov.info")
-        self.cov_src = results.json_file(r / "reports/coverage/summary.json")
-        self.cov_ctrl = results.json_file(r / "reports/coverage/controller.json")
-        self.mcdc = results.json_file(r / "reports/coverage/mcdc.json")
-        self.fuzz = results.json_file(r / "reports/fuzz/last_campaign.json")
-        self.eva = results.json_file(r / "reports/proofs/eva.json")
+        self.cov_src = results.json_file(lv / "coverage/summary.json")
+        self.cov_ctrl = results.json_file(lv / "coverage/controller.json")
+        self.mcdc = results.json_file(lv / "coverage/mcdc.json")
+        fuzz_live = lv / "fuzz/last_campaign.json"
+        self.fuzz = results.json_file(fuzz_live if fuzz_live.exists() else r / "reports/fuzz/last_campaign.json")
+        self.eva = results.json_file(lv / "proofs/eva.json")
         self.rows = results.campaign_rows(self.campaign / "campaign.csv")
 
     # ---- traceability ----------------------------------------------------
@@ -193,11 +198,11 @@ class Evidence:
     def section_proofs(self):
         parts = ["## 4. Formal proofs\n"]
         if not self.goals:
-            self.open_items.append(("proofs", "no WP report found under reports/proofs/"))
+            self.open_items.append(("proofs", "no WP report found under %s/proofs/" % self.live))
             self.failures += 1
         for mod, line in self.proof_lines.items():
             parts.append("- `%s`: %s" % (mod, line))
-        merged = results.json_file(self.root / "reports/proofs/all.json")
+        merged = results.json_file(self.live / "proofs/all.json")
         if isinstance(merged, dict) and isinstance(merged.get("goals"), list):
             # the merged report knows the model, the prover and whether each
             # goal was replayed from the cache or proved afresh
@@ -373,8 +378,21 @@ class Evidence:
                 parts.append("**%s**\n\n%s\n" % (group, " ".join(cells)))
         return "\n".join(parts)
 
+    def section_records(self):
+        """The committed records (reports/records.json, make records): each
+        one's commit and whether it still describes the sources."""
+        sys.path.insert(0, str(self.root / "tools"))
+        import records  # noqa: E402 (tools/records.py)
+        rows = records.status()
+        for name, _commit, state in rows:
+            if not state.startswith("current"):
+                self.open_items.append(("record " + name, state))
+        return ("## 8. Committed records\n\nThe reviewed records under `reports/` "
+                "(written only by `make records`), the commit each was made at and whether "
+                "its sources are unchanged since.\n\n" + md_table(["record", "commit", "state"], rows))
+
     def section_open(self):
-        parts = ["## 8. Open items\n"]
+        parts = ["## 9. Open items\n"]
         if not self.open_items:
             parts.append("None.")
         else:
@@ -396,6 +414,7 @@ class Evidence:
             self.section_tests(), "",
             self.section_fuzz(), "",
             self.section_braking(), "",
+            self.section_records(), "",
         ]
         body.append(self.section_open())
         text = "\n".join(body) + "\n"
@@ -416,7 +435,8 @@ class Evidence:
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--root", default=".")
-    ap.add_argument("--out", default="reports/evidence")
+    ap.add_argument("--out", default="build/reports/evidence")
+    ap.add_argument("--reports", default="build/reports")
     ap.add_argument("--build", default="build")
     ap.add_argument("--campaign", default="build/campaign")
     ap.add_argument("--cflags", default="")

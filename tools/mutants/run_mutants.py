@@ -17,8 +17,9 @@ build/mutants/<id>/:
 
 A mutant that survives both is "survived", unless the catalogue marks it
 equivalent with its argument ("equivalent"). The record (default
-reports/mutants/mutants.json) names the commit and the SHA-256 of the
-controller sources it was made from, and each mutant's verdict and killer.
+build/reports/mutants/mutants.json) names the commit and the SHA-256 of the
+controller sources it was made from, and each mutant's verdict and killer;
+make records commits it to reports/mutants/.
 Exit 1 if a non-equivalent mutant survived.
 
 Frama-C resolves relative paths against $PWD: the runner sets it to the
@@ -171,7 +172,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--only", default="")
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--out", default=os.path.join(ROOT, "reports", "mutants", "mutants.json"))
+    ap.add_argument("--out", default=os.path.join(ROOT, "build", "reports", "mutants", "mutants.json"))
     args = ap.parse_args()
     rows = read_catalogue()
     if args.only:
