@@ -88,6 +88,10 @@ PROOF_plant-real_ENV         := WHY3CONFIG=$(PLANT_WHY3CONFIG)
 PROOF_plant-real_GATE        := tools/proof_report_module
 PROOF_plant-real_GATE_ARGS   := "$(PROOF_plant-real_MODEL)"
 PROOF_SPLIT_MODULES          += plant-real
+# the plant's PR-tagged properties (spec/properties.tsv) against its table;
+# PR-08 (no runtime error over the declared ranges) is Eva's, not WP's
+PROOF_plant-real_REQUIREMENTS      := spec/plant_requirements.md
+PROOF_plant-real_REQUIREMENTS_ARGS := --outside-wp=PR-08
 
 
 .PHONY: proof-plant proof-replay-plant proof-plant-ieee proof-plant-real proof-replay-plant-ieee \

@@ -98,7 +98,7 @@ define proof_merge
 	$(PROOF_$(1)_GATE) $(1) $(PROOF_REPORTS) $$((end - start)) $(2) \
 	  $$(cat $(PROOF_REPORTS)/$(1).$(2).rc) $(PROOF_$(1)_GATE_ARGS)
 	$(if $(PROOF_$(1)_REQUIREMENTS),@tools/property_gate.py $(PROPERTY_MANIFEST) \
-	  $(PROOF_$(1)_REQUIREMENTS) $(1) $(PROOF_REPORTS)/$(1).json)
+	  $(PROOF_$(1)_REQUIREMENTS) $(1) $(PROOF_REPORTS)/$(1).json $(PROOF_$(1)_REQUIREMENTS_ARGS))
 endef
 
 # The required-property manifest (spec/properties.tsv): every requirement's

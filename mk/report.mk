@@ -30,3 +30,14 @@ report-check: report-inputs
 	$(EVIDENCE) --check
 	tools/records.py check
 	tools/mutants/staleness.py
+
+# Exact traceability (tools/evidence/tracematrix.py): every name a
+# requirement row gives must resolve (functions, WP properties, tests) and
+# every tagged item must be named; after the proof replay, whose reports it
+# reads. The selftest feeds it wrong rows.
+.PHONY: trace-check trace-selftest
+trace-check: proof-replay-check
+	@python3 tools/evidence/tracematrix.py --wp $(PROOF_REPORTS)
+trace-selftest:
+	@tools/evidence/tracematrix_selftest.sh
+CHECK_TARGETS += trace-selftest trace-check

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """property_gate.py -- the required-property manifest against a WP report.
 
-    property_gate.py MANIFEST REQUIREMENTS MODULE REPORT_JSON
+    property_gate.py MANIFEST REQUIREMENTS MODULE REPORT_JSON [--outside-wp=ID,...]
 
 MANIFEST (spec/properties.tsv) lists, per requirement, the ACSL properties
 that must exist and be proved: tab-separated `module  function  property
@@ -13,7 +13,8 @@ that the property states. The gate fails (exit 1) when, for MODULE:
   - a property in the report carries a requirement tag (SR_nn_ / PR_nn_ in
     its name) and is not listed, or is listed under other IDs than its tags;
   - a listed ID is not a requirement of REQUIREMENTS (its table rows), or a
-    requirement of REQUIREMENTS has no listed property in any module.
+    requirement of REQUIREMENTS has no listed property in any module (except
+    the IDs of --outside-wp, which another tool verifies, e.g. Eva for PR-08).
 
 Names are matched exactly: a WP goal key is FUNCTION[_BEHAVIOR]_ensures_NAME
 or FUNCTION_assert_NAME, with check_ before ensures / assert for check
@@ -81,10 +82,16 @@ def tags_of(name):
 
 
 def main(argv):
-    if len(argv) != 5:
+    outside = set()
+    for a in argv[5:]:
+        if not a.startswith("--outside-wp="):
+            print(__doc__, file=sys.stderr)
+            return 2
+        outside |= {i.strip() for i in a.split("=", 1)[1].split(",") if i.strip()}
+    if len(argv) < 5:
         print(__doc__, file=sys.stderr)
         return 2
-    manifest, requirements, module, report = argv[1:]
+    manifest, requirements, module, report = argv[1:5]
     rows = read_manifest(manifest)
     req_ids = read_requirement_ids(requirements)
     with open(report, encoding="utf-8") as fp:
@@ -104,11 +111,11 @@ def main(argv):
     errors = []
     listed = {}
     for lineno, mod, fn, prop, ids in rows:
+        if mod != module:
+            continue
         for i in ids:
             if i not in req_ids:
                 errors.append(f"{manifest}:{lineno}: {i} is not a requirement of {requirements}")
-        if mod != module:
-            continue
         if (fn, prop) in listed:
             errors.append(f"{manifest}:{lineno}: {fn}: {prop} listed twice")
         listed[(fn, prop)] = (lineno, ids)
@@ -128,7 +135,7 @@ def main(argv):
             errors.append(f"{report}: {fn}: {prop} carries {', '.join(tags)} "
                           f"but is not in {manifest}")
     covered = {i for _, _, _, _, ids in rows for i in ids}
-    for rid in sorted(req_ids):
+    for rid in sorted(req_ids - outside):
         if rid not in covered:
             errors.append(f"{requirements}: {rid} has no required property in {manifest}")
 

@@ -130,48 +130,45 @@ class Evidence:
         return cells
 
     def matrix(self):
+        """One row per requirement row of the tables (SR and PR), with the
+        names the row (and the property manifest) give, resolved exactly
+        (tracematrix.py); every name that does not resolve is a gap."""
+        import fnmatch
+        import tracematrix as trace
+        trows, errors = trace.check(self.root, self.live / "proofs", self.build / "junit")
+        for e in errors:
+            self.gaps += 1
+            self.open_items.append(("traceability", e))
+        by_key = {}
+        for g in self.goals:
+            p = trace.property_of(g["function"], g["goal"])
+            if p:
+                by_key.setdefault((g["function"], p), []).append(g)
         rows = []
-        for rid, title in self.reqs.items():
-            code = sorted({(f, fn) for s, fn, f, _ in self.impl if s == rid})
-            props = sorted({p for s, p, _, _ in self.acsl if s == rid})
-            goals = self._goals_for(props)
-            tests = sorted({t for s, t, _ in self.unit_tests if s == rid})
-            loops = sorted({t for s, t, _ in self.loop_tests if s == rid})
-            loops += sorted({"scenario " + n for s, n in self.scen_tags if s == rid})
-            test_res = [(t, self.junit.get(t, ("not run", ""))[0]) for t in tests + [l for l in loops if not l.startswith("scenario ")]]
-            cov = self._coverage_for(sorted({(f, fn) for f, fn in code if not fn.endswith(".h")}))
-            missing = []
-            if not code:
-                missing.append("implementing code")
-            if not props:
-                missing.append("ACSL property")
-            if props and not goals:
-                missing.append("WP goal")
-            if not tests:
-                missing.append("unit test")
-            if not loops:
-                missing.append("closed-loop scenario")
-            if not cov or any(c is None for _, c in cov):
-                missing.append("coverage data")
+        for rid, row in trows.items():
+            if "error" in row:
+                continue
+            title = self.reqs.get(rid, "")
+            props = row.get("required", []) + [fp for fp in row.get("props", []) if fp[0]]
+            props = sorted(set(props))
+            goals = [g for fp in props for g in by_key.get(fp, [])]
+            tests = sorted({t for pat in row["tests"] for t in self.junit if fnmatch.fnmatchcase(t, pat)})
             bad_goals = [g["goal"] for g in goals if g["status"] != "proved"]
-            bad_tests = [t for t, st in test_res if st != "passed"]
-            if missing:
-                self.gaps += 1
-                self.open_items.append((rid, "traceability gap: no " + ", no ".join(missing)))
+            bad_tests = [t for t in tests if self.junit[t][0] != "passed"]
             if bad_goals:
                 self.failures += 1
                 self.open_items.append((rid, "unproved goals: " + ", ".join(bad_goals)))
             if bad_tests:
                 self.failures += 1
                 self.open_items.append((rid, "tests not passed: " + ", ".join(bad_tests)))
+            cov = self._coverage_for(sorted({("src", fn) for fn in row["code"]}))
             n_ok = sum(1 for g in goals if g["status"] == "proved")
             rows.append([
                 rid, title,
-                "<br>".join("`%s` (%s)" % (fn, f) for f, fn in code) or "**GAP**",
-                "<br>".join("`%s`" % p for p in props) or "**GAP**",
+                "<br>".join("`%s`" % fn for fn in row["code"]) or "**GAP**",
+                "<br>".join("`%s: %s`" % fp for fp in props) or "**GAP**",
                 ("%d/%d proved" % (n_ok, len(goals))) if goals else "**GAP**",
-                "<br>".join("`%s` %s" % (t, st) for t, st in test_res if t in tests) or "**GAP**",
-                "<br>".join(("`%s` %s" % (l, self.junit.get(l, ("not run",))[0])) if not l.startswith("scenario ") else l for l in loops) or "**GAP**",
+                "<br>".join("`%s` %s" % (t, self.junit[t][0]) for t in tests) or "**GAP**",
                 "<br>".join("`%s` %s" % (fn, "%.0f %%" % c if c is not None else "n/a") for fn, c in cov) or "**GAP**",
             ])
         return rows
@@ -190,10 +187,13 @@ class Evidence:
     def section_matrix(self):
         rows = self.matrix()
         head = ["ID", "requirement", "implementing functions", "ACSL properties", "WP goals",
-                "unit tests", "closed-loop", "coverage of implementing code"]
-        return ("## 3. Traceability matrix\n\nGenerated from the `SR-nn` tags in comments, the `SR_nn` "
-                "names of ACSL properties and of test functions. **GAP** marks a missing link.\n\n"
-                + md_table(head, rows))
+                "tests (unit and closed loop)", "coverage of implementing code"]
+        return ("## 3. Traceability matrix\n\nFrom the rows of `spec/requirements.md` and "
+                "`spec/plant_requirements.md` and the property manifest `spec/properties.tsv`, every "
+                "name resolved exactly (`tools/evidence/tracematrix.py`): functions against the code's "
+                "definitions, properties and goals against the WP reports, tests against the JUnit "
+                "results; an item tagged with an ID that its row does not name is a gap too. "
+                "**GAP** marks a missing link.\n\n" + md_table(head, rows))
 
     def section_proofs(self):
         parts = ["## 4. Formal proofs\n"]
