@@ -28,7 +28,7 @@ PLANT_PROOF_SRCS := src/plant/friction.c src/plant/brake.c src/plant/strut.c \
 PROOF_MODULES += plant-ieee plant-real eva
 
 PROOF_plant-ieee_SRCS  := $(PLANT_PROOF_SRCS)
-PROOF_plant-ieee_FLAGS := $(PLANT_CPP) $(PLANT_WP_BASE) -wp-rte -rte-no-mem -wp-prop=@assert,finite_d_exact,-den_bounded \
+PROOF_plant-ieee_FLAGS := $(PLANT_CPP) $(PLANT_WP_BASE) -wp-rte -rte-no-mem \
                           -wp-prover gappa,cvc5 -wp-timeout 5 -wp-par 1 -wp-split
 PROOF_plant-ieee_MODEL := IEEE float (default)
 # Functions whose floating-point goals Gappa/cvc5 discharge. Not here, and
@@ -51,10 +51,16 @@ PLANT_IEEE_FCTS := clampd slip_of shape_pos mu_shape mu_shape_slope \
                    mu_of_slip mu_peak_slip mu_max_at brake_stack_force brake_play brake_torque \
                    ranges_ok finite_d is_flag valve_spool_target piston_spring_force rpcs_clamp
 PROOF_plant-ieee_FLAGS += -wp-fct $(call comma_list,$(PLANT_IEEE_FCTS))
-# One part ("all"): the module runs through mk/proof.mk's part rules like the
-# split modules; its provers and -wp-par are in its flags (Gappa's cache
-# keys depend on scheduling: the same -wp-par 1 for update and replay).
-PROOF_plant-ieee_PARTS      := all
+# Two parts through mk/proof.mk's part rules; the provers and -wp-par are in
+# the module's flags (Gappa's cache keys depend on scheduling: the same
+# -wp-par 1 for update and replay). "all": the runtime-error asserts and
+# finite_d_exact; "smoke": the smoke tests of the same functions (WP drops
+# smoke tests under any -wp-prop that selects properties by inclusion, so
+# this part excludes every property kind instead).
+PROOF_plant-ieee_PARTS      := all smoke
+PROOF_plant-ieee_all_FLAGS  := -wp-prop=@assert,finite_d_exact,-den_bounded
+PROOF_plant-ieee_smoke_FLAGS := -wp-smoke-tests \
+  -wp-prop=-@ensures,-@assigns,-@requires,-@assert,-@check,-@invariant,-@variant,-@complete_behaviors,-@disjoint_behaviors,-@decreases,-@terminates
 PROOF_plant-ieee_ENV        := WHY3CONFIG=$(PLANT_WHY3CONFIG)
 PROOF_plant-ieee_GATE       := tools/proof_report_module
 PROOF_plant-ieee_GATE_ARGS  := "$(PROOF_plant-ieee_MODEL)"
