@@ -158,7 +158,7 @@ static void fill_row(const sim_run_ctx_t *c, sim_trace_row_t *r)
     r->nose_normal_n = c->aux.nose_normal_n;
     r->pedal_demand = c->pedal;
     r->spoiler_fraction = s->spoiler_fraction;
-    r->reverse_thrust_n = c->aux.thrust_n;
+    r->net_thrust_n = c->aux.thrust_n;
     r->lift_n = c->aux.lift_n;
     r->drag_n = c->aux.drag_n;
     r->decel_g = -c->aux.xddot_mps2 / p->env.gravity_mps2;

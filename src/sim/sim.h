@@ -45,7 +45,7 @@ typedef struct sim_trace_row {
     double nose_normal_n;
     double pedal_demand;           /* pedal fraction 0..1 */
     double spoiler_fraction;
-    double reverse_thrust_n;       /* total engine thrust (negative in reverse) */
+    double net_thrust_n;           /* total engine thrust along the thrust line: idle forward thrust > 0, reverse < 0 */
     double lift_n;                 /* aerodynamic lift */
     double drag_n;                 /* aerodynamic drag */
     double decel_g;                /* -xddot / g */

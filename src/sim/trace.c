@@ -27,7 +27,7 @@ const sim_trace_column_t sim_trace_columns[] = {
     COL_D(nose_normal_n, "N"),
     COL_D(pedal_demand, "1"),
     COL_D(spoiler_fraction, "1"),
-    COL_D(reverse_thrust_n, "N"),
+    COL_D(net_thrust_n, "N"),
     COL_D(lift_n, "N"),
     COL_D(drag_n, "N"),
     COL_D(decel_g, "1"),
