@@ -134,6 +134,8 @@ static void e_wppr_hi(abs_params_t *p) { p->io.wheel_pulses_per_rev = 4097u; }
 static void e_nppr(abs_params_t *p) { p->io.nose_pulses_per_rev = 0u; }
 static void e_wradius(abs_params_t *p) { p->io.wheel_radius_mm = 99u; }
 static void e_supply(abs_params_t *p) { p->io.supply_kpa = 999u; }
+/* the supply alone below its range: the span fits 4 x supply */
+static void e_supply_alone(abs_params_t *p) { p->io.supply_kpa = 900u; p->io.pressure_full_scale_kpa = 3000u; }
 static void e_ref_decel(abs_params_t *p) { p->ref_decel_limit_mmps2 = 30001u; }
 static void e_low_speed(abs_params_t *p) { p->low_speed_mmps = 30001u; }
 static void e_spinup_speed(abs_params_t *p) { p->spinup_speed_mmps = 999u; }
@@ -201,6 +203,7 @@ static void test_SR_11_invalid_parameters_refused(void **state)
     assert_int_equal(init_with(e_nppr), ABS_PARAM_IO);
     assert_int_equal(init_with(e_wradius), ABS_PARAM_IO);
     assert_int_equal(init_with(e_supply), ABS_PARAM_IO);
+    assert_int_equal(init_with(e_supply_alone), ABS_PARAM_IO);
     assert_int_equal(init_with(e_ref_decel), ABS_PARAM_SPEED);
     assert_int_equal(init_with(e_low_speed), ABS_PARAM_SPEED);
     assert_int_equal(init_with(e_spinup_speed), ABS_PARAM_SPEED);
