@@ -40,10 +40,11 @@ typedef struct sim_run_ctx {
     int reset_done;       /* the injected unit reset (FM-36) has happened */
 } sim_run_ctx_t;
 
-#define SIM_FAULT_DOUBLE(f) +1
-_Static_assert(sizeof(sim_faults_t) == (0 SIM_FAULT_FIELDS(SIM_FAULT_DOUBLE)) * sizeof(double),
+#define SIM_FAULT_INDEX(f) SIM_FAULT_INDEX_##f,
+enum { SIM_FAULT_FIELDS(SIM_FAULT_INDEX) SIM_FAULT_COUNT };
+#undef SIM_FAULT_INDEX
+_Static_assert(sizeof(sim_faults_t) == SIM_FAULT_COUNT * sizeof(double),
                "SIM_FAULT_FIELDS lists every field of sim_faults_t");
-#undef SIM_FAULT_DOUBLE
 
 /* Earliest injected fault of the scenario, -1 if none. */
 static double fault_onset(const sim_faults_t *f)
