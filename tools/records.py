@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""records.py update|check [--live DIR] -- the reviewed records under reports/.
+"""records.py update|check [--live DIR] [--only NAME,...] -- the reviewed records under reports/.
 
 make check, make report and the proof, coverage, fuzz, E-ACSL and mutation
 targets write their results under build/reports/ (LIVE_REPORTS) only. The
@@ -37,7 +37,7 @@ RECORDS = {
              "reports/fuzz", ["src", "fuzz"]),
     "eacsl": ("eacsl", ["summary.json", "summary.md"], "reports/eacsl", ["src", "proofs/plant/eacsl"]),
     "mutants": ("mutants", ["mutants.json"], "reports/mutants",
-                ["src/controller", "spec", "tools/mutants/mutants.tsv"]),
+                ["src/controller", "spec/*.h", "tools/mutants/mutants.tsv"]),
 }
 
 
@@ -73,10 +73,12 @@ def load():
         return {}
 
 
-def update(live):
+def update(live, only=None):
     manifest = load()
     commit = git("rev-parse", "HEAD").strip()
     for name, (sub, files, dest, srcs) in RECORDS.items():
+        if only and name not in only:
+            continue
         present = [f for f in files if os.path.isfile(os.path.join(live, sub, f))]
         if not present:
             print(f"records: {name}: no live result under {os.path.join(live, sub)}; kept as committed")
@@ -131,7 +133,8 @@ def main():
     if "--live" in sys.argv:
         live = sys.argv[sys.argv.index("--live") + 1]
     if sys.argv[1] == "update":
-        update(live)
+        only = sys.argv[sys.argv.index("--only") + 1].split(",") if "--only" in sys.argv else None
+        update(live, only)
         return 0
     bad = 0
     for name, commit, state in status():
