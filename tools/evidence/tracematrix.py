@@ -37,10 +37,12 @@ import sys
 
 import sources
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent))
+import property_gate  # noqa: E402 (tools/property_gate.py)
+
 ROW = re.compile(r"^\|\s*((?:SR|PR)-\d\d)\s*\|")
 TICK = re.compile(r"`([^`]+)`")
 TAG = re.compile(r"(?:^|_)(SR|PR)_(\d\d)(?=_|$)")
-KINDS = ("ensures", "assert")
 
 
 def strip_parens(text):
@@ -169,18 +171,10 @@ def code_tags(root):
 
 
 def property_of(fn, key):
-    """The NAME of a goal key FN_[BEHAVIOR_][check_](ensures|assert)_NAME."""
-    if not key.startswith(fn + "_"):
-        return None
-    rest = key[len(fn) + 1:]
-    for kind in KINDS:
-        for marker in (kind + "_", "check_" + kind + "_"):
-            if rest.startswith(marker):
-                return rest[len(marker):]
-        pos = rest.find("_" + kind + "_")
-        if kind == "ensures" and pos > 0:
-            return rest[pos + 2 + len(kind):]
-    return None
+    """The NAME of a goal key of function fn (tools/property_gate.py's rule:
+    FN_[BEHAVIOR_][check_](ensures|assert)_NAME), or None."""
+    prop = property_gate.property_of(fn, key)
+    return prop[1] if prop else None
 
 
 def wp_properties(wp_dir):
