@@ -56,12 +56,25 @@ PROOF_controller_FLAGS := -cpp-extra-args="-Isrc/controller -Ispec"
 # function between parts with the same settings leaves its goals, hence its
 # cache entries, unchanged. "lemmas" proves the lemmas, which a function
 # selection leaves out.
-PROOF_controller_PARTS := stages state rest lemmas
+# "init" takes abs_init.c's functions out of "rest": with the FMEA monitors
+# (SR-17..SR-19) "rest" alone took 284 s of a 410 s replay, after the 126 s
+# of "stages" on the same core; split, 358 s (stages 107 s, then init 100 s;
+# state 200 s, then rest 158 s). abs_param_error_text stays in "rest": its
+# goal's cache key changes with the function selection (its string table is
+# a global that the selection keeps or drops). With the monitors in "init"
+# as well, that lane took 379 s.
+PROOF_controller_PARTS := stages state init rest lemmas
 PROOF_controller_NOLET := decide_command decide_mode validate_inputs decide_recovery
 PROOF_controller_STATE := store_state abs_step measure_speeds nose_monitor
+PROOF_controller_INIT  := abs_init check_params derive_constants reset_dynamic \
+                          check_io speed_params_ok check_thresholds in_range_u32 max_pulses \
+                          speed_scale_q8 rate_q8 decel_k press_scale scaling_fits quant_fits \
+                          periods_of_ms ramp_per_period abs_params_default
 PROOF_controller_stages_FLAGS := -wp-fct $(call comma_list,$(PROOF_controller_NOLET)) -wp-no-let
 PROOF_controller_state_FLAGS  := -wp-fct $(call comma_list,$(PROOF_controller_STATE))
-PROOF_controller_rest_FLAGS   := -wp-skip-fct $(call comma_list,$(PROOF_controller_NOLET) $(PROOF_controller_STATE))
+PROOF_controller_init_FLAGS   := -wp-fct $(call comma_list,$(PROOF_controller_INIT))
+PROOF_controller_rest_FLAGS   := -wp-skip-fct $(call comma_list,$(PROOF_controller_NOLET) \
+                                 $(PROOF_controller_STATE) $(PROOF_controller_INIT))
 # a function selection (-wp-fct or -wp-skip-fct) leaves the lemmas out
 PROOF_controller_lemmas_FLAGS := -wp-prop=@lemma
 

@@ -72,6 +72,29 @@
       (wheel * 1024 < enter_q10 * ref ||
        (nose_ok == 1 && nose >= low && wheel * 1024 > over_q10 * nose)) ? 1 : 0;
 
+    // a monitor's saturating period count: one more while its condition holds, else 0
+    logic integer abs_count(integer cond, integer count, integer limit) =
+      cond == 1 ? (count < limit ? count + 1 : count) : 0;
+
+    // SR-17: a valid brake-pressure reading (DAC counts) further than tol from the last command
+    logic integer abs_press_disagree(integer press_valid, integer cmd_dac, integer adc,
+                                     integer scale_q12, integer tol) =
+      press_valid == 1 &&
+      ((adc * scale_q12) / 4096 > cmd_dac + tol || (adc * scale_q12) / 4096 + tol < cmd_dac) ? 1 : 0;
+
+    // SR-18: a speed sensor repeats its last non-zero count on the ground
+    logic integer abs_count_repeats(integer wow, integer valid, integer count, integer prev) =
+      wow == 1 && valid == 1 && count != 0 && count == prev ? 1 : 0;
+
+    // SR-19: the WOW discrete reads air while the pilot brakes and the main wheel rolls
+    // with the (usable) nose wheel: both at low speed or faster, the main wheel at
+    // ratio_q10 of the nose wheel or faster (a wheel braked in the air stops at once)
+    logic integer abs_wow_implausible(integer wow, integer wheel_valid, integer nose_ok,
+                                      integer demand, integer wheel, integer nose, integer low,
+                                      integer ratio_q10) =
+      wow == 0 && wheel_valid == 1 && nose_ok == 1 && demand > 0 && wheel >= low && nose >= low &&
+      wheel * 1024 >= ratio_q10 * nose ? 1 : 0;
+
     // SR-09: the situation (1E..10E) of the decided flags, in priority order
     logic integer abs_situation(integer wow, integer spun_up, integer passthrough, integer lock,
                                 integer skid, integer skid_prev, integer decel_flag,

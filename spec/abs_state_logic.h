@@ -129,6 +129,14 @@
      1 <= (s)->nose_dead_periods <= 20000 && (s)->nose_quiet <= (s)->nose_dead_periods && \
      (s)->nose_dead <= 1)
 
+/* SR-17, SR-18, SR-19: the FMEA monitors' constants and counters */
+#define abs_fmea_ok(s)                                                                    \
+    (1 <= (s)->stuck_periods <= 20000 && (s)->nose_same <= (s)->stuck_periods && \
+     1 <= (s)->wow_dead_periods <= 20000 && (s)->wow_bad <= (s)->wow_dead_periods &&       \
+     (s)->wow_dead <= 1 &&                                                                \
+     1 <= (s)->press_fault_periods <= 20000 && (s)->press_bad <= (s)->press_fault_periods && \
+     (s)->press_dead <= 1 && (s)->wheel_same <= (s)->stuck_periods)
+
 #define abs_state_ok(s)                                                                   \
     ((s)->initialized == 1 && abs_scaling_ok(s) && abs_rates_ok(s) &&                     \
      (s)->head < ABS_RING_SIZE && (s)->last_wheel_pulses <= (s)->wheel_max_pulses &&      \
@@ -137,6 +145,6 @@
      (s)->reapply_target_dac <= ABS_DAC_MAX && (s)->hold_left <= (s)->hold_periods &&     \
      (s)->wow <= 1 && (s)->spun_up <= 1 && (s)->decel_flag <= 1 && (s)->slip_flag <= 1 && \
      (s)->lock_flag <= 1 && (s)->recovering <= 1 && (s)->modulating <= 1 &&               \
-     1 <= (s)->situation <= 10 && abs_nose_ok(s) && abs_wheel_ok(s))
+     1 <= (s)->situation <= 10 && abs_nose_ok(s) && abs_wheel_ok(s) && abs_fmea_ok(s))
 
 #endif /* SKIDPROOF_ABS_STATE_LOGIC_H */

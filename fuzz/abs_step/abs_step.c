@@ -279,7 +279,10 @@ FUZZ_ORACLE static void check_init(int rc, const abs_params_t *p, const abs_stat
 typedef struct oracle_ctx {
     uint8_t last_wow;   /* last valid weight-on-wheels discrete */
     uint16_t prev_dac;  /* valve command of the previous period */
-    uint8_t nose_dead;  /* the unit had declared the nose sensor failed (SR-14) */
+    uint8_t nose_dead;  /* the unit had declared the nose sensor failed (SR-14, SR-18) */
+    uint8_t wheel_dead; /* ... the wheel sensor (SR-15, SR-18) */
+    uint8_t wow_dead;   /* ... the WOW discrete (SR-19) */
+    uint8_t press_dead; /* ... the pressure loop (SR-17) */
 } oracle_ctx_t;
 
 FUZZ_ORACLE static void check_step(oracle_ctx_t *o, const abs_state_t *s, const abs_frame_t *f,
@@ -289,7 +292,8 @@ FUZZ_ORACLE static void check_step(oracle_ctx_t *o, const abs_state_t *s, const 
     const uint32_t demand = pedal_ok ? ((uint32_t)f->pedal_adc * 4095u + 511u) / 1023u : 0u;
     const int wow_ok = f->weight_on_wheels <= 1u;
     const int sw_ok = f->abs_switch <= 1u;
-    const uint8_t wow = wow_ok ? f->weight_on_wheels : o->last_wow;
+    /* SR-19: a declared WOW failure takes the gear as on the ground */
+    const uint8_t wow = s->wow_dead != 0u ? 1u : (wow_ok ? f->weight_on_wheels : o->last_wow);
     const int armed = sw_ok && f->abs_switch == 1u;
     const int wheel_ok = f->wheel_pulses <= s->wheel_max_pulses;
     const int nose_ok = f->nose_pulses <= s->nose_max_pulses;
@@ -333,27 +337,45 @@ FUZZ_ORACLE static void check_step(oracle_ctx_t *o, const abs_state_t *s, const 
         fail("SR-13 pass-through not equal to the demand", step);
     }
     const uint8_t want = (uint8_t)(((pedal_ok && wow_ok && sw_ok) ? 0u : ABS_FAULT_INPUT_RANGE) |
-                                   (wheel_ok ? 0u : ABS_FAULT_WHEEL_SENSOR) |
+                                   ((wheel_ok && s->wheel_dead == 0u) ? 0u : ABS_FAULT_WHEEL_SENSOR) |
                                    ((nose_ok && s->nose_dead == 0u) ? 0u : ABS_FAULT_NOSE_SENSOR) |
-                                   (press_ok ? 0u : ABS_FAULT_PRESSURE_SENSOR));
+                                   (press_ok ? 0u : ABS_FAULT_PRESSURE_SENSOR) |
+                                   (s->wow_dead == 0u ? 0u : ABS_FAULT_WOW) |
+                                   (s->press_dead == 0u ? 0u : ABS_FAULT_BRAKE_PRESSURE));
     if (out->faults != want) {
-        fail("SR-10 fault bits differ from the out-of-range inputs", step);
+        fail("SR-10 fault bits differ from the out-of-range inputs and declared failures", step);
     }
-    if (out->antiskid_inop != ((!armed || !wheel_ok) ? 1u : 0u)) {
+    if (out->antiskid_inop != ((!armed || !wheel_ok || s->wheel_dead != 0u) ? 1u : 0u)) {
         fail("SR-10 antiskid_inop differs from disarmed/wheel fault", step);
     }
     if (o->nose_dead == 1u && s->nose_dead != 1u) {
         fail("SR-14 nose-sensor failure not latched", step);
     }
     if (o->nose_dead == 0u && s->nose_dead == 1u &&
-        (f->nose_pulses != 0u || s->nose_quiet != s->nose_dead_periods)) {
-        fail("SR-14 nose sensor declared failed without nose_dead of silence", step);
+        !(f->nose_pulses == 0u && s->nose_quiet == s->nose_dead_periods) &&
+        !(f->nose_pulses != 0u && s->nose_same == s->stuck_periods)) {
+        fail("SR-14/SR-18 nose sensor declared failed without silence or a stuck count", step);
+    }
+    if ((o->wheel_dead == 1u && s->wheel_dead != 1u) || (o->wow_dead == 1u && s->wow_dead != 1u) ||
+        (o->press_dead == 1u && s->press_dead != 1u)) {
+        fail("SR-15/SR-17/SR-19 declared failure not latched", step);
+    }
+    if (o->wheel_dead == 0u && s->wheel_dead == 1u && s->wheel_bad != s->wheel_dead_periods &&
+        s->wheel_same != s->stuck_periods) {
+        fail("SR-15/SR-18 wheel sensor declared failed without its count", step);
+    }
+    if ((o->wow_dead == 0u && s->wow_dead == 1u && s->wow_bad != s->wow_dead_periods) ||
+        (o->press_dead == 0u && s->press_dead == 1u && s->press_bad != s->press_fault_periods)) {
+        fail("SR-17/SR-19 declared without its count", step);
     }
     if (f->nose_pulses != 0u && s->nose_quiet != 0u) {
         fail("SR-14 a nose pulse did not restart the silence count", step);
     }
     check_state(s, step);
     o->nose_dead = s->nose_dead;
+    o->wheel_dead = s->wheel_dead;
+    o->wow_dead = s->wow_dead;
+    o->press_dead = s->press_dead;
     o->last_wow = wow;
     o->prev_dac = v;
 }
@@ -420,7 +442,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (rc != ABS_PARAM_OK) {
         return 0;
     }
-    oracle_ctx_t o = {0u, 0u, 0u};
+    oracle_ctx_t o = {0u, 0u, 0u, 0u, 0u, 0u};
     unsigned step = 0u;
     while (fb_left(&b) > 0u && step < MAX_STEPS) {
         abs_frame_t f;

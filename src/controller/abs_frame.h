@@ -52,7 +52,10 @@ typedef struct abs_frame {
 #define ABS_FAULT_NOSE_SENSOR 0x02u     /* reference (nose) count out of range / invalid */
 #define ABS_FAULT_PRESSURE_SENSOR 0x04u /* pressure ADC saturated or out of range */
 #define ABS_FAULT_INPUT_RANGE 0x08u     /* pedal ADC or discrete out of range */
-#define ABS_FAULT_ALL 0x0Fu
+#define ABS_FAULT_WOW 0x10u             /* WOW discrete reads air with both wheels rolling (SR-19) */
+#define ABS_FAULT_BRAKE_PRESSURE 0x20u  /* brake pressure disagrees with the command: valve,
+                                         * hydraulics or transducer (SR-17) */
+#define ABS_FAULT_ALL 0x3Fu
 
 /* Situation codes written to the trace: 1..10 are the paper's 1E..10E.
  * 0 is used only by units without situation logic (abs=off, abs=ideal). */

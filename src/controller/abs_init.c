@@ -268,7 +268,8 @@ static uint32_t ramp_per_period(uint32_t decel_mmps2, uint32_t t_us)
             s->nose_sum_max, s->wheel_scale_q8, s->nose_scale_q8, s->wheel_decel_k,
             s->ref_ramp_mmps, s->press_scale_q12, s->drop_q8, s->release_q8, s->reapply_q8,
             s->apply_q8, s->spinup_periods, s->hold_periods, s->ref_fault_ramp_mmps,
-            s->nose_dead_periods, s->wheel_dead_periods;
+            s->nose_dead_periods, s->wheel_dead_periods, s->stuck_periods, s->wow_dead_periods,
+            s->press_fault_periods, s->press_tol_dac;
     ensures \result == ABS_PARAM_OK || \result == ABS_PARAM_SCALING || \result == ABS_PARAM_QUANT;
     ensures \result == ABS_PARAM_OK ==>
               abs_quant_ok_old(s->wheel_decel_k, s->wheel_scale_q8, s->nose_scale_q8, p);
@@ -276,6 +277,10 @@ static uint32_t ramp_per_period(uint32_t decel_mmps2, uint32_t t_us)
     ensures \result == ABS_PARAM_OK ==> abs_scaling_ok(s) && abs_rates_ok(s);
     ensures \result == ABS_PARAM_OK ==> 1 <= s->ref_fault_ramp_mmps <= s->ref_ramp_mmps &&
               1 <= s->nose_dead_periods <= 20000;
+    ensures \result == ABS_PARAM_OK ==> 1 <= s->stuck_periods <= 20000 &&
+              1 <= s->wow_dead_periods <= 20000 && 1 <= s->press_fault_periods <= 20000;
+    ensures SR_17_tolerance: \result == ABS_PARAM_OK ==> s->press_tol_dac ==
+              \old((p->press_fault_kpa * ABS_DAC_MAX) / p->io.supply_kpa);
 */
 static int derive_constants(abs_state_t *s, const abs_params_t *p)
 {
@@ -311,8 +316,14 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
     const uint32_t fault_ramp = ramp_per_period(p->ref_fault_decel_mmps2, p->io.period_us);
     const uint32_t nose_dead = periods_of_ms(p->nose_dead_ms, p->io.period_us);
     const uint32_t wheel_dead = periods_of_ms(p->wheel_dead_ms, p->io.period_us);
+    const uint32_t stuck = periods_of_ms(p->stuck_count_ms, p->io.period_us);
+    const uint32_t wow_dead = periods_of_ms(p->wow_dead_ms, p->io.period_us);
+    const uint32_t press_fault = periods_of_ms(p->press_fault_ms, p->io.period_us);
+    /* SR-17: at most 10000 kPa x 4095 / 1000 kPa = 40950 counts */
+    const uint32_t press_tol = ((uint32_t)p->press_fault_kpa * ABS_DAC_MAX) / p->io.supply_kpa;
     //@ assert fault_ramp <= ramp;
     //@ assert nose_dead >= 1 && wheel_dead >= 1;
+    //@ assert stuck >= 1 && wow_dead >= 1 && press_fault >= 1 && press_tol <= 40950;
     //@ assert abs_rates_vals(ramp, press, drop, release, reapply, apply);
     /* the last read of *p: after it, only stores into *s */
     const int quant_ok = quant_fits(p, wscale, nscale, dk);
@@ -335,6 +346,10 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
     s->ref_fault_ramp_mmps = fault_ramp;
     s->nose_dead_periods = (uint16_t)nose_dead;
     s->wheel_dead_periods = (uint16_t)wheel_dead;
+    s->stuck_periods = (uint16_t)stuck;
+    s->wow_dead_periods = (uint16_t)wow_dead;
+    s->press_fault_periods = (uint16_t)press_fault;
+    s->press_tol_dac = (uint16_t)press_tol;
     /*@ assert stored_scaling: s->window == n && s->wheel_max_pulses == wmax &&
                s->nose_max_pulses == nmax && s->wheel_sum_max == wsum &&
                s->nose_sum_max == nsum && s->wheel_scale_q8 == wscale &&
@@ -344,6 +359,8 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
                s->apply_q8 == apply; */
     /*@ assert stored_nose: s->ref_fault_ramp_mmps == fault_ramp &&
                s->nose_dead_periods == nose_dead && s->wheel_dead_periods == wheel_dead; */
+    /*@ assert stored_fmea: s->stuck_periods == stuck && s->wow_dead_periods == wow_dead &&
+               s->press_fault_periods == press_fault && s->press_tol_dac == press_tol; */
     /* refused after the stores so that a refused set still shows the
      * derived steps it was refused for (the host names them in its message) */
     if (quant_ok == 0) {
@@ -359,7 +376,8 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
             s->decel_mmps2, s->cmd_q8, s->onset_dac, s->reapply_target_dac, s->hold_left,
             s->since_wow, s->wow, s->spun_up, s->decel_flag, s->slip_flag, s->lock_flag,
             s->recovering, s->modulating, s->situation, s->nose_quiet, s->nose_dead,
-            s->wheel_bad, s->wheel_dead;
+            s->wheel_bad, s->wheel_dead, s->nose_same, s->wow_bad, s->wow_dead, s->press_bad,
+            s->press_dead, s->wheel_same;
     ensures \forall integer j; 0 <= j < ABS_RING_SIZE ==> s->wheel_ring[j] == 0 && s->nose_ring[j] == 0;
     ensures s->head == 0 && s->last_wheel_pulses == 0;
     ensures s->wheel_mmps == 0 && s->nose_mmps == 0 && s->ref_mmps == 0 && s->decel_mmps2 == 0;
@@ -368,6 +386,8 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
     ensures s->decel_flag == 0 && s->slip_flag == 0 && s->lock_flag == 0;
     ensures s->recovering == 0 && s->modulating == 0 && s->situation == ABS_SIT_AIRBORNE;
     ensures s->nose_quiet == 0 && s->nose_dead == 0 && s->wheel_bad == 0 && s->wheel_dead == 0;
+    ensures s->nose_same == 0 && s->wow_bad == 0 && s->wow_dead == 0 && s->press_bad == 0 &&
+            s->press_dead == 0 && s->wheel_same == 0;
 */
 static void reset_dynamic(abs_state_t *s)
 {
@@ -403,6 +423,12 @@ static void reset_dynamic(abs_state_t *s)
     s->nose_dead = 0u;
     s->wheel_bad = 0u;
     s->wheel_dead = 0u;
+    s->nose_same = 0u;
+    s->wow_bad = 0u;
+    s->wow_dead = 0u;
+    s->press_bad = 0u;
+    s->press_dead = 0u;
+    s->wheel_same = 0u;
 }
 
 /* SR-11: "invalid parameters are refused at init". */

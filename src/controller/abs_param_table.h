@@ -126,7 +126,29 @@
     /* start: 20000 */                                                                                \
     X(PRESSURE, apply_rate_kpa_per_s, uint32_t, GE, 100, 10000000, reapply_rate_kpa_per_s, 30000,     \
       "apply_rate_pa_per_s", "Pa/s", 1e-3,                                                            \
-      "10E apply rate towards pilot demand (>= reapply_rate_pa_per_s)")
+      "10E apply rate towards pilot demand (>= reapply_rate_pa_per_s)")                             \
+    /* --- monitors added with the FMEA (rows last: the struct keeps its earlier fields' order) --- */ \
+    /* SR-18: a rolling toothed wheel's count varies from period to period (the fraction of a     */ \
+    /* pulse carries over); the same count for 0.3 s needs a speed constant to 0.002 m/s          */ \
+    /* (4096 teeth, 2 ms)                                                                         */ \
+    X(SPEED, stuck_count_ms, uint16_t, RANGE, 100, 5000, NONE, 300,                                    \
+      "stuck_count_s", "s", 1000,                                                                      \
+      "a wheel-speed sensor (main or nose) declared failed after repeating the same non-zero count "  \
+      "this long on the ground")                                                                      \
+    /* SR-19: a wheel turns only on the ground; the nose wheel has no spin-up in the air          */ \
+    X(SPEED, wow_dead_ms, uint16_t, RANGE, 50, 3000, NONE, 200,                                       \
+      "wow_dead_s", "s", 1000,                                                                        \
+      "WOW discrete declared failed after reading air this long with the main and nose wheels at "    \
+      "low_speed_mps or faster: WOW fault, the unit takes the gear as on the ground")                 \
+    /* SR-17: SYS-10's threshold (1 MPa, 0.2 s); the longest nominal disagreement above 1 MPa     */ \
+    /* lasts 0.078 s (slow valve)                                                                 */ \
+    X(PRESSURE, press_fault_kpa, uint16_t, RANGE, 200, 10000, NONE, 1000,                             \
+      "press_fault_pa", "Pa", 1e-3,                                                                   \
+      "brake pressure further than this from the last command counts as a disagreement")              \
+    X(PRESSURE, press_fault_ms, uint16_t, RANGE, 50, 5000, NONE, 200,                                 \
+      "press_fault_s", "s", 1000,                                                                     \
+      "a pressure disagreement lasting this long raises the BRAKE_PRESSURE fault; the skid-onset "    \
+      "pressure is then taken from the command")
 
 /* The I/O configuration (abs_io_config_t, abs_frame.h): the same columns
  * without the INI ones (the simulator derives these from the aircraft and

@@ -135,6 +135,12 @@ typedef struct abs_decision {
     uint16_t wheel_bad;    /* SR-15 monitor: implausible wheel-sensor periods, saturating */
     uint8_t wheel_dead;    /* wheel sensor declared failed (latched) */
     uint8_t faults;        /* the frame's fault bits plus the latched sensor failures */
+    uint16_t nose_same;    /* SR-18 monitor: periods repeating a non-zero nose count, saturating */
+    uint16_t wow_bad;      /* SR-19 monitor: WOW-air periods with both wheels turning, saturating */
+    uint8_t wow_dead;      /* WOW discrete declared failed (latched) */
+    uint16_t press_bad;    /* SR-17 monitor: pressure-command disagreements, saturating */
+    uint8_t press_dead;    /* pressure loop declared failed (latched) */
+    uint16_t wheel_same;   /* SR-18 monitor: periods repeating a non-zero wheel count, saturating */
 } abs_decision_t;
 
 /* Ranges of the decision record after each stage (macros, not predicates,
@@ -149,6 +155,11 @@ typedef struct abs_decision {
 
 #define abs_wheel_mon_ok(d, dead_periods)                                                 \
     ((d)->wheel_bad <= (dead_periods) && (d)->wheel_dead <= 1)
+
+#define abs_fmea_mon_ok(d, s)                                                             \
+    ((d)->nose_same <= (s)->stuck_periods && (d)->wow_bad <= (s)->wow_dead_periods &&  \
+     (d)->wow_dead <= 1 && (d)->press_bad <= (s)->press_fault_periods && (d)->press_dead <= 1 && \
+     (d)->wheel_same <= (s)->stuck_periods)
 
 #define abs_mode_ok(d)                                                                    \
     (0 <= (d)->ref_mmps <= ABS_SPEED_MAX && (d)->wow <= 1 && (d)->spun_up <= 1 &&         \
@@ -254,28 +265,139 @@ static void measure_speeds(const abs_state_t *s, uint16_t wheel_pulses, uint16_t
                                   s->wheel_decel_k);
 }
 
+/* SR-17: "a brake pressure that does not follow the command raises a
+ * fault". The servo valve is a pressure control: the measured pressure
+ * follows the last command within about 0.08 s (the slowest valve of the
+ * campaigns). A reading further than press_tol_dac from it for
+ * press_fault_periods is a valve stuck open, closed or at a pressure, a lost
+ * or blocked hydraulic line, or a transducer reading zero, stuck or drifted:
+ * the unit cannot tell which, so it raises BRAKE_PRESSURE (latched) and stops
+ * trusting the reading (the skid-onset pressure comes from the command, as
+ * for a saturated transducer, SR-10). A saturated reading is SR-10's. */
+/*@ requires \valid_read(s) && \valid(v) && \valid(d) && \separated(d, s) && \separated(d, v) &&
+             \separated(v, s);
+    requires s->cmd_q8 <= ABS_CMD_Q8_MAX && s->press_scale_q12 <= 65600;
+    requires 1 <= s->press_fault_periods <= 20000 && s->press_bad <= s->press_fault_periods;
+    requires s->press_dead <= 1 && v->press_valid <= 1;
+    requires v->press_valid == 1 ==> adc < ABS_ADC_MAX;
+    assigns v->press_valid, d->press_bad, d->press_dead;
+    ensures d->press_bad <= s->press_fault_periods && d->press_dead <= 1 && v->press_valid <= 1;
+    ensures v->press_valid == 1 ==> adc < ABS_ADC_MAX;
+    ensures SR_17_count: d->press_bad ==
+              abs_count(abs_press_disagree(\old(v->press_valid), s->cmd_q8 / 256, adc, s->press_scale_q12,
+                                           s->press_tol_dac), s->press_bad, s->press_fault_periods);
+    ensures SR_17_latched: s->press_dead == 1 ==> d->press_dead == 1;
+    ensures SR_17_declared: d->press_dead == 1 <==>
+              (s->press_dead == 1 || d->press_bad == s->press_fault_periods);
+    ensures SR_17_reading_dropped: v->press_valid == (d->press_dead == 1 ? 0 : \old(v->press_valid));
+*/
+static void pressure_monitor(const abs_state_t *s, uint16_t adc, abs_inputs_t *v,
+                             abs_decision_t *d)
+{
+    /* a saturated or out-of-range count is SR-10's (press_valid 0): only the
+     * 10-bit range enters the product */
+    const uint32_t count = (adc < ABS_ADC_MAX) ? adc : ABS_ADC_MAX;
+    const uint32_t meas_dac = (count * s->press_scale_q12) / 4096u;
+    const uint32_t cmd_dac = s->cmd_q8 / 256u;
+    const uint32_t tol = s->press_tol_dac;
+    uint16_t bad = 0u;
+    if (v->press_valid == 1u && (meas_dac > cmd_dac + tol || meas_dac + tol < cmd_dac)) {
+        bad = (s->press_bad < s->press_fault_periods) ? (uint16_t)(s->press_bad + 1u) : s->press_bad;
+    }
+    const uint8_t dead = (s->press_dead == 1u || bad == s->press_fault_periods) ? 1u : 0u;
+    if (dead == 1u) {
+        v->press_valid = 0u;
+    }
+    d->press_bad = bad;
+    d->press_dead = dead;
+}
+
+/* SR-19: "a WOW discrete that reads air with the gear rolling is declared
+ * failed". WOW air while the pilot brakes, with the main wheel rolling at
+ * the speed of a usable nose wheel (both at low_speed or faster, the main
+ * wheel at spinup_ratio of the nose wheel or faster) for wow_dead_periods,
+ * is the discrete, not the aircraft: in the air the nose wheel only spins
+ * down, and a main wheel braked in the air stops within a few periods (no
+ * ground torque turns it), while on the ground touchdown protection (1E)
+ * holds the brakes released and the main wheel rolls with the nose wheel.
+ * Without demand there is nothing to withhold, so a lift-off with the
+ * wheels still turning is not counted. WOW fault, and the unit takes the
+ * gear as on the ground (latched until abs_init). */
+/*@ requires \valid_read(s) && \valid_read(p) && \valid(v) && \valid(d);
+    requires \separated(d, s) && \separated(d, p) && \separated(d, v) && \separated(v, s) &&
+             \separated(v, p);
+    requires 1 <= s->wow_dead_periods <= 20000 && s->wow_bad <= s->wow_dead_periods;
+    requires s->wow_dead <= 1 && s->nose_dead <= 1;
+    requires v->wow <= 1 && v->wheel_valid <= 1 && v->nose_valid <= 1 && v->demand_dac <= ABS_DAC_MAX;
+    requires 0 <= d->wheel_mmps <= ABS_SPEED_MAX && 0 <= d->nose_mmps <= ABS_SPEED_MAX;
+    requires p->low_speed_mmps <= 30000 && p->spinup_ratio_q10 <= 1024;
+    assigns v->wow, d->wow_bad, d->wow_dead;
+    ensures d->wow_bad <= s->wow_dead_periods && d->wow_dead <= 1 && v->wow <= 1;
+    ensures SR_19_count: d->wow_bad ==
+              abs_count(abs_wow_implausible(\old(v->wow), v->wheel_valid,
+                                            abs_nose_usable(v->nose_valid, s->nose_dead), v->demand_dac,
+                                            d->wheel_mmps, d->nose_mmps, p->low_speed_mmps,
+                                            p->spinup_ratio_q10),
+                        s->wow_bad, s->wow_dead_periods);
+    ensures SR_19_latched: s->wow_dead == 1 ==> d->wow_dead == 1;
+    ensures SR_19_declared: d->wow_dead == 1 <==>
+              (s->wow_dead == 1 || d->wow_bad == s->wow_dead_periods);
+    ensures SR_19_ground: v->wow == (d->wow_dead == 1 ? 1 : \old(v->wow));
+*/
+static void wow_monitor(const abs_state_t *s, const abs_params_t *p, abs_inputs_t *v,
+                        abs_decision_t *d)
+{
+    const int32_t low = (int32_t)p->low_speed_mmps;
+    const uint8_t nose_ok = (v->nose_valid != 0u && s->nose_dead == 0u) ? 1u : 0u;
+    /* unsigned: 1024 x (2^21 - 1) needs all 32 bits */
+    const uint8_t rolls_with_nose =
+        ((uint32_t)d->wheel_mmps * 1024u >= (uint32_t)p->spinup_ratio_q10 * (uint32_t)d->nose_mmps) ? 1u : 0u;
+    uint16_t bad = 0u;
+    if (v->wow == 0u && v->wheel_valid == 1u && nose_ok == 1u && v->demand_dac > 0u &&
+        d->wheel_mmps >= low && d->nose_mmps >= low && rolls_with_nose == 1u) {
+        bad = (s->wow_bad < s->wow_dead_periods) ? (uint16_t)(s->wow_bad + 1u) : s->wow_bad;
+    }
+    const uint8_t dead = (s->wow_dead == 1u || bad == s->wow_dead_periods) ? 1u : 0u;
+    if (dead == 1u) {
+        v->wow = 1u;
+    }
+    d->wow_bad = bad;
+    d->wow_dead = dead;
+}
+
 /* SR-14: "a nose sensor that stays silent while the aircraft rolls is
  * declared failed". An in-range count of 0 is also what a good sensor reads
  * before de-rotation, so only silence for nose_dead_periods on the ground,
  * with a valid wheel at spin-up speed or faster, declares it; the failure
  * then stays latched (a sensor that comes back is not trusted again in the
- * same landing) and shows as the NOSE fault discrete. */
+ * same landing) and shows as the NOSE fault discrete. SR-18: a count stuck
+ * at a non-zero value is the other way a reference sensor fails; a rolling
+ * toothed wheel's count varies (the pulse fraction carries over), so the
+ * last period's non-zero count repeated for stuck_periods on the
+ * ground declares the same failure. */
 /*@ requires \valid_read(s) && \valid_read(v) && \valid(d);
     requires \separated(d, s) && \separated(d, v);
     requires abs_nose_ok(s);
+    requires s->head < ABS_RING_SIZE && 1 <= s->stuck_periods <= 20000 &&
+             s->nose_same <= s->stuck_periods;
     requires abs_measure_ok(d, s->wheel_max_pulses, s->nose_max_pulses);
     requires v->wow <= 1 && v->wheel_valid <= 1 && v->nose_valid <= 1 && v->faults <= 15;
     requires v->nose_valid == 1 <==> !abs_fault_set(v->faults, ABS_FAULT_NOSE_SENSOR);
     requires spinup_mmps <= 60000;
-    assigns d->nose_quiet, d->nose_dead, d->faults;
+    assigns d->nose_quiet, d->nose_same, d->nose_dead, d->faults;
     ensures abs_nose_mon_ok(d, s->nose_dead_periods);
+    ensures d->nose_same <= s->stuck_periods;
+    ensures SR_18_nose_count: d->nose_same ==
+              abs_count(abs_count_repeats(v->wow, v->nose_valid, d->nose_pulses, s->nose_ring[s->head]),
+                        s->nose_same, s->stuck_periods);
     ensures SR_14_quiet_count: (v->wow == 1 && v->wheel_valid == 1 && v->nose_valid == 1 &&
               d->nose_pulses == 0 && d->wheel_mmps >= spinup_mmps) ?
               d->nose_quiet == (s->nose_quiet < s->nose_dead_periods ? s->nose_quiet + 1 : s->nose_quiet) :
               d->nose_quiet == 0;
     ensures SR_14_latched: s->nose_dead == 1 ==> d->nose_dead == 1;
-    ensures SR_14_declared: d->nose_dead == 1 <==>
-              (s->nose_dead == 1 || d->nose_quiet == s->nose_dead_periods);
+    ensures SR_14_SR_18_declared: d->nose_dead == 1 <==>
+              (s->nose_dead == 1 || d->nose_quiet == s->nose_dead_periods ||
+               d->nose_same == s->stuck_periods);
     ensures SR_14_fault_bit: d->faults ==
               v->faults + (d->nose_dead == 1 && v->nose_valid == 1 ? ABS_FAULT_NOSE_SENSOR : 0);
     ensures SR_14_fault_bit_set: d->nose_dead == 1 ==> abs_fault_set(d->faults, ABS_FAULT_NOSE_SENSOR);
@@ -294,13 +416,21 @@ static void nose_monitor(const abs_state_t *s, const abs_inputs_t *v, uint32_t s
         quiet = (s->nose_quiet < s->nose_dead_periods) ? (uint16_t)(s->nose_quiet + 1u)
                                                        : s->nose_quiet;
     }
-    const uint8_t dead = (s->nose_dead == 1u || quiet == s->nose_dead_periods) ? 1u : 0u;
+    uint16_t same = 0u;
+    if (v->wow == 1u && v->nose_valid == 1u && d->nose_pulses != 0u &&
+        (int32_t)d->nose_pulses == (int32_t)s->nose_ring[s->head]) {
+        same = (s->nose_same < s->stuck_periods) ? (uint16_t)(s->nose_same + 1u)
+                                                      : s->nose_same;
+    }
+    const uint8_t dead = (s->nose_dead == 1u || quiet == s->nose_dead_periods ||
+                          same == s->stuck_periods) ? 1u : 0u;
     /* an out-of-range count has set the bit already (validate_inputs) */
     uint8_t faults = v->faults;
     if (dead == 1u && v->nose_valid == 1u) {
         faults = (uint8_t)(faults + ABS_FAULT_NOSE_SENSOR);
     }
     d->nose_quiet = quiet;
+    d->nose_same = same;
     d->nose_dead = dead;
     d->faults = faults;
 }
@@ -499,13 +629,19 @@ static void estimate_reference(const abs_state_t *s, const abs_inputs_t *v, abs_
  * wheel_dead_periods with the unit armed and the reference at low_speed or
  * faster is the sensor, not the wheel. A count stuck high shows as a wheel
  * faster than the nose wheel by wheel_over_ratio, which a free-rolling or
- * braked wheel cannot be. The failure is latched (an intermittent sensor is
+ * braked wheel cannot be. SR-18: a count stuck at a non-zero value (the
+ * last period's count repeated for stuck_periods on the ground) is a
+ * failure too: a braked wheel's count varies even more than a free one's.
+ * The failure is latched (an intermittent sensor is
  * not trusted again in the same landing): WHEEL fault, antiskid inop, the
  * pedal passes through (manual braking). */
 /*@ requires \valid_read(s) && \valid_read(p) && \valid_read(v) && \valid(d);
     requires \separated(d, s) && \separated(d, p) && \separated(d, v);
     requires 1 <= s->wheel_dead_periods <= 20000 && s->wheel_bad <= s->wheel_dead_periods;
     requires s->wheel_dead <= 1;
+    requires s->head < ABS_RING_SIZE && 1 <= s->stuck_periods <= 20000 &&
+             s->wheel_same <= s->stuck_periods;
+    requires 0 <= d->wheel_pulses <= 4096;
     requires p->lock_enter_ratio_q10 <= 1024 && p->wheel_over_ratio_q10 <= 2048;
     requires p->low_speed_mmps <= 30000;
     requires 0 <= d->wheel_mmps <= ABS_SPEED_MAX && 0 <= d->nose_mmps <= ABS_SPEED_MAX;
@@ -513,8 +649,12 @@ static void estimate_reference(const abs_state_t *s, const abs_inputs_t *v, abs_
     requires v->wow <= 1 && v->armed <= 1 && v->wheel_valid <= 1 && v->nose_valid <= 1;
     requires d->faults <= 15;
     requires v->wheel_valid == 1 <==> !abs_fault_set(d->faults, ABS_FAULT_WHEEL_SENSOR);
-    assigns d->wheel_bad, d->wheel_dead, d->faults;
+    assigns d->wheel_bad, d->wheel_same, d->wheel_dead, d->faults;
     ensures abs_wheel_mon_ok(d, s->wheel_dead_periods);
+    ensures d->wheel_same <= s->stuck_periods;
+    ensures SR_18_wheel_count: d->wheel_same ==
+              abs_count(abs_count_repeats(v->wow, v->wheel_valid, d->wheel_pulses, s->wheel_ring[s->head]),
+                        s->wheel_same, s->stuck_periods);
     ensures SR_15_count: d->wheel_bad ==
               (abs_wheel_implausible(v->wow, v->armed, v->wheel_valid,
                                      abs_nose_usable(v->nose_valid, d->nose_dead), d->ref_mmps,
@@ -522,8 +662,9 @@ static void estimate_reference(const abs_state_t *s, const abs_inputs_t *v, abs_
                                      p->lock_enter_ratio_q10, p->wheel_over_ratio_q10) == 1
                  ? (s->wheel_bad < s->wheel_dead_periods ? s->wheel_bad + 1 : s->wheel_bad) : 0);
     ensures SR_15_latched: s->wheel_dead == 1 ==> d->wheel_dead == 1;
-    ensures SR_15_declared: d->wheel_dead == 1 <==>
-              (s->wheel_dead == 1 || d->wheel_bad == s->wheel_dead_periods);
+    ensures SR_15_SR_18_declared: d->wheel_dead == 1 <==>
+              (s->wheel_dead == 1 || d->wheel_bad == s->wheel_dead_periods ||
+               d->wheel_same == s->stuck_periods);
     ensures SR_15_fault_bit: d->faults ==
               \old(d->faults) + (d->wheel_dead == 1 && v->wheel_valid == 1 ? ABS_FAULT_WHEEL_SENSOR : 0);
     ensures SR_15_fault_bit_set: d->wheel_dead == 1 ==> abs_fault_set(d->faults, ABS_FAULT_WHEEL_SENSOR);
@@ -550,13 +691,21 @@ static void wheel_monitor(const abs_state_t *s, const abs_params_t *p, const abs
         (reads_locked != 0u || reads_fast != 0u)) {
         bad = (s->wheel_bad < s->wheel_dead_periods) ? (uint16_t)(s->wheel_bad + 1u) : s->wheel_bad;
     }
-    const uint8_t dead = (s->wheel_dead == 1u || bad == s->wheel_dead_periods) ? 1u : 0u;
+    uint16_t same = 0u;
+    if (v->wow == 1u && v->wheel_valid == 1u && d->wheel_pulses != 0u &&
+        (int32_t)d->wheel_pulses == (int32_t)s->wheel_ring[s->head]) {
+        same = (s->wheel_same < s->stuck_periods) ? (uint16_t)(s->wheel_same + 1u)
+                                                  : s->wheel_same;
+    }
+    const uint8_t dead = (s->wheel_dead == 1u || bad == s->wheel_dead_periods ||
+                          same == s->stuck_periods) ? 1u : 0u;
     /* an out-of-range count has set the bit already (validate_inputs) */
     uint8_t faults = d->faults;
     if (dead == 1u && v->wheel_valid == 1u) {
         faults = (uint8_t)(faults + ABS_FAULT_WHEEL_SENSOR);
     }
     d->wheel_bad = bad;
+    d->wheel_same = same;
     d->wheel_dead = dead;
     d->faults = faults;
 }
@@ -645,6 +794,8 @@ static void decide_mode(const abs_state_t *s, const abs_params_t *p, const abs_i
     requires v->press_valid <= 1 && (v->press_valid == 1 ==> press_adc < ABS_ADC_MAX);
     assigns d->onset_dac, d->recovering, d->hold_left;
     ensures abs_recovery_ok(d, s->hold_periods);
+    ensures SR_10_SR_17_onset_from_command: v->press_valid == 0 && d->onset_dac != s->onset_dac ==>
+              d->onset_dac == s->cmd_q8 / 256;
     check ensures SR_06_onset_rule: d->onset_dac ==
               (d->modulating == 1 && abs_skid_of(d->decel_flag, d->slip_flag) == 1 &&
                abs_skid_of(s->decel_flag, s->slip_flag) == 0
@@ -724,6 +875,7 @@ static void decide_recovery(const abs_state_t *s, const abs_inputs_t *v, uint16_
     check ensures d->recovering == (d->situation == ABS_SIT_INCREASE ? 0 : \old(d->recovering));
     ensures SR_02_not_above_demand: d->cmd_q8 <= v->demand_dac * 256;
     ensures SR_03_airborne_release: v->wow == 0 ==> d->situation == ABS_SIT_AIRBORNE && d->cmd_q8 == 0;
+    ensures SR_03_SR_19_ground_not_airborne: v->wow == 1 ==> d->situation != ABS_SIT_AIRBORNE;
     ensures SR_04_no_spinup_release: d->situation == ABS_SIT_NO_SPINUP ==> d->cmd_q8 == 0;
     ensures SR_05_locked_release: d->lock_flag == 1 ==>
               d->situation == ABS_SIT_LOCKED && d->cmd_q8 == 0;
@@ -770,6 +922,41 @@ static void decide_command(const abs_state_t *s, const abs_params_t *p, const ab
     d->cmd_q8 = clamp_to_demand(law, v->demand_dac);
 }
 
+/* The fault word of the period: the frame's bits and the sensor failures
+ * (d->faults, below 16) plus the bits of the latched WOW and pressure-loop
+ * failures (SR-17, SR-19). On its own, with each bit stated, because
+ * abs_step's goals are too large for the provers to take a sum of bits
+ * apart. */
+/*@ requires \valid(d) && d->faults <= 15 && d->wow_dead <= 1 && d->press_dead <= 1;
+    assigns d->faults;
+    ensures d->faults == \old(d->faults) + (d->wow_dead == 1 ? ABS_FAULT_WOW : 0) +
+              (d->press_dead == 1 ? ABS_FAULT_BRAKE_PRESSURE : 0);
+    ensures SR_10_low_bits_kept:
+              (abs_fault_set(d->faults, ABS_FAULT_WHEEL_SENSOR) <==>
+                 abs_fault_set(\old(d->faults), ABS_FAULT_WHEEL_SENSOR)) &&
+              (abs_fault_set(d->faults, ABS_FAULT_NOSE_SENSOR) <==>
+                 abs_fault_set(\old(d->faults), ABS_FAULT_NOSE_SENSOR)) &&
+              (abs_fault_set(d->faults, ABS_FAULT_PRESSURE_SENSOR) <==>
+                 abs_fault_set(\old(d->faults), ABS_FAULT_PRESSURE_SENSOR)) &&
+              (abs_fault_set(d->faults, ABS_FAULT_INPUT_RANGE) <==>
+                 abs_fault_set(\old(d->faults), ABS_FAULT_INPUT_RANGE));
+    ensures SR_17_SR_19_high_bits:
+              (abs_fault_set(d->faults, ABS_FAULT_WOW) <==> d->wow_dead == 1) &&
+              (abs_fault_set(d->faults, ABS_FAULT_BRAKE_PRESSURE) <==> d->press_dead == 1);
+*/
+static void add_monitor_faults(abs_decision_t *d)
+{
+    uint8_t faults = d->faults;
+    /* the bits are above the four below 16: + is | */
+    if (d->wow_dead == 1u) {
+        faults = (uint8_t)(faults + ABS_FAULT_WOW);
+    }
+    if (d->press_dead == 1u) {
+        faults = (uint8_t)(faults + ABS_FAULT_BRAKE_PRESSURE);
+    }
+    d->faults = faults;
+}
+
 /* The new counts into ring slot `head`, on their own so that the provers
  * see the one store at a variable index without the scalar stores of
  * store_state (with them, no prover showed the ring invariant in 10 s). */
@@ -798,17 +985,22 @@ static void store_counts(abs_state_t *s, uint16_t head, uint16_t wheel, uint16_t
     requires abs_state_ok(s);
     requires abs_decision_ok(d, s->wheel_max_pulses, s->nose_max_pulses, s->hold_periods,
                              s->nose_dead_periods, s->wheel_dead_periods);
+    requires abs_fmea_mon_ok(d, s);
     assigns s->wheel_ring[d->head], s->nose_ring[d->head], s->head, s->last_wheel_pulses,
             s->wheel_mmps, s->nose_mmps, s->decel_mmps2,
             s->ref_mmps, s->since_wow, s->wow, s->spun_up, s->modulating, s->lock_flag,
             s->decel_flag, s->slip_flag, s->onset_dac, s->recovering, s->hold_left,
             s->reapply_target_dac, s->cmd_q8, s->situation, s->nose_quiet, s->nose_dead,
-            s->wheel_bad, s->wheel_dead, *out;
-    // abs_state_ok(s), part by part (one goal for all of it timed out)
-    ensures s->initialized == 1 && abs_scaling_ok(s) && abs_rates_ok(s);
+            s->wheel_bad, s->wheel_dead, s->nose_same, s->wow_bad, s->wow_dead, s->press_bad,
+            s->press_dead, s->wheel_same, *out;
+    // abs_state_ok(s), part by part (one goal for all of it timed out; with
+    // the FMEA monitors' stores, initialized on its own too)
+    ensures s->initialized == 1;
+    ensures abs_scaling_ok(s) && abs_rates_ok(s);
     ensures abs_ring_ok(s);
     ensures abs_speeds_ok(s) && abs_nose_ok(s);
     ensures abs_wheel_ok(s);
+    ensures abs_fmea_ok(s);
     ensures s->head < ABS_RING_SIZE && s->last_wheel_pulses <= s->wheel_max_pulses &&
             s->cmd_q8 <= ABS_CMD_Q8_MAX && s->onset_dac <= ABS_DAC_MAX &&
             s->reapply_target_dac <= ABS_DAC_MAX && s->hold_left <= s->hold_periods;
@@ -822,6 +1014,13 @@ static void store_counts(abs_state_t *s, uint16_t head, uint16_t wheel, uint16_t
             s->nose_dead_periods == \old(s->nose_dead_periods) &&
             s->wheel_dead_periods == \old(s->wheel_dead_periods) &&
             s->ref_fault_ramp_mmps == \old(s->ref_fault_ramp_mmps);
+    ensures s->stuck_periods == \old(s->stuck_periods) &&
+            s->wow_dead_periods == \old(s->wow_dead_periods) &&
+            s->press_fault_periods == \old(s->press_fault_periods) &&
+            s->press_tol_dac == \old(s->press_tol_dac) && s->press_scale_q12 == \old(s->press_scale_q12);
+    ensures s->nose_same == \old(d->nose_same) && s->wheel_same == \old(d->wheel_same);
+    ensures s->wow_bad == \old(d->wow_bad) && s->wow_dead == \old(d->wow_dead);
+    ensures s->press_bad == \old(d->press_bad) && s->press_dead == \old(d->press_dead);
     ensures s->nose_quiet == \old(d->nose_quiet) && s->nose_dead == \old(d->nose_dead);
     ensures s->wheel_bad == \old(d->wheel_bad) && s->wheel_dead == \old(d->wheel_dead);
     ensures s->nose_mmps == \old(d->nose_mmps) && s->wow == \old(d->wow) &&
@@ -835,9 +1034,10 @@ static void store_counts(abs_state_t *s, uint16_t head, uint16_t wheel, uint16_t
     ensures s->hold_left == \old(d->hold_left) &&
             s->reapply_target_dac == \old(d->reapply_target_dac);
     ensures s->cmd_q8 == \old(d->cmd_q8) && s->situation == \old(d->situation);
-    ensures out->valve_dac == \old(d->cmd_q8) / 256 && out->situation == \old(d->situation) &&
-            out->faults == \old(d->faults) &&
-            out->antiskid_inop ==
+    ensures out->valve_dac == \old(d->cmd_q8) / 256;
+    ensures out->situation == \old(d->situation);
+    ensures out->faults == \old(d->faults);
+    ensures out->antiskid_inop ==
               (\old(v->armed) == 0 || \old(v->wheel_valid) == 0 || \old(d->wheel_dead) == 1 ? 1 : 0);
 */
 static void store_state(abs_state_t *s, abs_output_t *out, const abs_decision_t *d,
@@ -846,6 +1046,14 @@ static void store_state(abs_state_t *s, abs_output_t *out, const abs_decision_t 
     /* read both records whole before the first store: no aliasing argument */
     const abs_decision_t n = *d;
     const abs_inputs_t in = *v;
+    /* the output frame first, then the state, then the invariant: the
+     * state's goals then hold no store after the ones they read (with the
+     * output stores last and the FMEA monitors' six fields, cvc4 and cvc5
+     * timed out on them), and each output field is one goal of its own */
+    out->valve_dac = (uint16_t)(n.cmd_q8 / 256u);
+    out->situation = n.situation;
+    out->faults = n.faults;
+    out->antiskid_inop = (in.armed == 0u || in.wheel_valid == 0u || n.wheel_dead != 0u) ? 1u : 0u;
     store_counts(s, n.head, n.wheel_pulses, n.nose_pulses);
     s->head = n.head;
     /* a bad count arrives here as the last good one (validate_inputs) */
@@ -871,16 +1079,12 @@ static void store_state(abs_state_t *s, abs_output_t *out, const abs_decision_t 
     s->nose_dead = n.nose_dead;
     s->wheel_bad = n.wheel_bad;
     s->wheel_dead = n.wheel_dead;
-    /* the invariant part by part, before the output stores: one small goal
-     * each, with no frame argument between *s and *out in it */
-    //@ assert abs_scaling_ok(s) && abs_rates_ok(s);
-    //@ assert abs_ring_ok(s);
-    //@ assert abs_speeds_ok(s) && abs_nose_ok(s);
-    //@ assert abs_wheel_ok(s);
-    out->valve_dac = (uint16_t)(n.cmd_q8 / 256u);
-    out->situation = n.situation;
-    out->faults = n.faults;
-    out->antiskid_inop = (in.armed == 0u || in.wheel_valid == 0u || n.wheel_dead != 0u) ? 1u : 0u;
+    s->nose_same = n.nose_same;
+    s->wheel_same = n.wheel_same;
+    s->wow_bad = n.wow_bad;
+    s->wow_dead = n.wow_dead;
+    s->press_bad = n.press_bad;
+    s->press_dead = n.press_dead;
 }
 
 /* Every stage before store_state reads the state as it was at entry. */
@@ -890,11 +1094,14 @@ void abs_step(abs_state_t *s, const abs_params_t *p, const abs_frame_t *in, abs_
     validate_inputs(in, s->wheel_max_pulses, s->nose_max_pulses, s->wow, s->last_wheel_pulses, &v);
     abs_decision_t d;
     measure_speeds(s, v.wheel_pulses, v.nose_pulses, &d);
+    pressure_monitor(s, in->brake_pressure_adc, &v, &d);
+    wow_monitor(s, p, &v, &d);
     nose_monitor(s, &v, p->spinup_speed_mmps, &d);
     estimate_reference(s, &v, &d);
     wheel_monitor(s, p, &v, &d);
     decide_mode(s, p, &v, &d);
     decide_recovery(s, &v, in->brake_pressure_adc, &d);
     decide_command(s, p, &v, &d);
+    add_monitor_faults(&d);
     store_state(s, out, &d, &v);
 }

@@ -92,6 +92,19 @@ typedef struct abs_state {
     uint16_t wheel_bad;        /* consecutive implausible wheel-sensor periods (SR-15), saturating */
     uint8_t wheel_dead;        /* wheel sensor declared failed (latched until abs_init) */
     uint8_t initialized;       /* 1 after a successful abs_init */
+
+    /* FMEA monitors (after the older fields: WP names the fields in this
+     * order, and appending kept the earlier goals' cache keys) */
+    uint16_t stuck_periods;      /* periods repeating a non-zero count that declare a sensor failed (SR-18) */
+    uint16_t wow_dead_periods;   /* WOW-air periods with both wheels rolling that declare it failed (SR-19) */
+    uint16_t press_fault_periods; /* disagreeing periods that raise BRAKE_PRESSURE (SR-17) */
+    uint16_t press_tol_dac;      /* disagreement threshold, DAC counts (SR-17) */
+    uint16_t nose_same;          /* consecutive periods with the last non-zero nose count (SR-18), saturating */
+    uint16_t wow_bad;            /* consecutive WOW-air periods with both wheels rolling (SR-19), saturating */
+    uint8_t wow_dead;            /* WOW discrete declared failed: gear taken as on the ground (latched) */
+    uint16_t press_bad;          /* consecutive pressure-command disagreements (SR-17), saturating */
+    uint8_t press_dead;          /* pressure loop declared failed (latched until abs_init) */
+    uint16_t wheel_same;         /* consecutive periods with the last non-zero wheel count (SR-18), saturating */
 } abs_state_t;
 
 #include "../../spec/abs_state_logic.h"
@@ -132,7 +145,7 @@ const char *abs_param_error_text(int code);
     ensures SR_02_not_above_demand: out->valve_dac <= \old(abs_demand(in)) && out->valve_dac <= ABS_DAC_MAX;
     ensures SR_01_no_demand_no_brake: \old(abs_demand(in)) == 0 ==> out->valve_dac == 0;
     ensures SR_03_airborne_release: (\old(in->weight_on_wheels) == 0 ||
-              (\old(in->weight_on_wheels) > 1 && \old(s->wow) == 0)) ==>
+              (\old(in->weight_on_wheels) > 1 && \old(s->wow) == 0)) && s->wow_dead == 0 ==>
               out->situation == ABS_SIT_AIRBORNE && out->valve_dac == 0;
     ensures SR_04_no_spinup_release: out->situation == ABS_SIT_NO_SPINUP ==> out->valve_dac == 0;
     ensures SR_05_locked_release: s->lock_flag == 1 ==>
@@ -157,7 +170,8 @@ const char *abs_param_error_text(int code);
     ensures SR_10_fault_discretes: out->faults ==
               \old(abs_fault_bits(in, s->wheel_max_pulses, s->nose_max_pulses)) +
               (s->nose_dead == 1 && \old(in->nose_pulses) <= s->nose_max_pulses ? ABS_FAULT_NOSE_SENSOR : 0) +
-              (s->wheel_dead == 1 && \old(in->wheel_pulses) <= s->wheel_max_pulses ? ABS_FAULT_WHEEL_SENSOR : 0);
+              (s->wheel_dead == 1 && \old(in->wheel_pulses) <= s->wheel_max_pulses ? ABS_FAULT_WHEEL_SENSOR : 0) +
+              (s->wow_dead == 1 ? ABS_FAULT_WOW : 0) + (s->press_dead == 1 ? ABS_FAULT_BRAKE_PRESSURE : 0);
     ensures SR_10_wheel_fault: \old(in->wheel_pulses) > s->wheel_max_pulses ==>
               abs_fault_set(out->faults, ABS_FAULT_WHEEL_SENSOR) && out->antiskid_inop == 1 && s->modulating == 0;
     ensures SR_10_nose_fault: \old(in->nose_pulses) > s->nose_max_pulses ==>
@@ -169,10 +183,13 @@ const char *abs_param_error_text(int code);
     ensures SR_10_no_false_fault: (\old(in->wheel_pulses) <= s->wheel_max_pulses &&
               \old(in->nose_pulses) <= s->nose_max_pulses && \old(in->brake_pressure_adc) < ABS_ADC_MAX &&
               \old(in->pedal_adc) <= ABS_ADC_MAX && \old(in->weight_on_wheels) <= 1 && \old(in->abs_switch) <= 1 &&
-              s->nose_dead == 0 && s->wheel_dead == 0) ==> out->faults == 0;
+              s->nose_dead == 0 && s->wheel_dead == 0 && s->wow_dead == 0 && s->press_dead == 0) ==>
+              out->faults == 0;
     ensures SR_14_latched: \old(s->nose_dead) == 1 ==> s->nose_dead == 1;
-    ensures SR_14_declared_when_silent: \old(s->nose_dead) == 0 && s->nose_dead == 1 ==>
-              s->nose_quiet == s->nose_dead_periods && \old(in->nose_pulses) == 0;
+    ensures SR_14_SR_18_declared_when_silent_or_stuck: \old(s->nose_dead) == 0 && s->nose_dead == 1 ==>
+              (s->nose_quiet == s->nose_dead_periods && \old(in->nose_pulses) == 0) ||
+              (s->nose_same == s->stuck_periods && \old(in->nose_pulses) != 0 &&
+               \old(in->nose_pulses) == \old(s->nose_ring[s->head]));
     ensures SR_14_pulse_resets: \old(in->nose_pulses) != 0 ==> s->nose_quiet == 0;
     ensures SR_14_fault_discrete: s->nose_dead == 1 ==> abs_fault_set(out->faults, ABS_FAULT_NOSE_SENSOR);
     ensures SR_14_fault_ramp: s->nose_dead == 1 ==> s->ref_mmps >= \old(s->ref_mmps) - s->ref_fault_ramp_mmps;
@@ -196,8 +213,13 @@ const char *abs_param_error_text(int code);
                  ? (\old(s->wheel_bad) < s->wheel_dead_periods ? \old(s->wheel_bad) + 1 : \old(s->wheel_bad))
                  : 0);
     ensures SR_15_latched: \old(s->wheel_dead) == 1 ==> s->wheel_dead == 1;
-    ensures SR_15_declared_when_implausible: s->wheel_dead == 1 <==>
-              (\old(s->wheel_dead) == 1 || s->wheel_bad == s->wheel_dead_periods);
+    ensures SR_15_SR_18_declared_when_implausible: s->wheel_dead == 1 <==>
+              (\old(s->wheel_dead) == 1 || s->wheel_bad == s->wheel_dead_periods ||
+               s->wheel_same == s->stuck_periods);
+    ensures SR_18_wheel_count: s->wheel_same ==
+              abs_count(abs_count_repeats(s->wow, \old(in->wheel_pulses) <= s->wheel_max_pulses ? 1 : 0,
+                                         \old(in->wheel_pulses), \old(s->wheel_ring[s->head])),
+                        \old(s->wheel_same), s->stuck_periods);
     ensures SR_15_manual_braking: s->wheel_dead == 1 ==>
               out->antiskid_inop == 1 && s->modulating == 0 &&
               abs_fault_set(out->faults, ABS_FAULT_WHEEL_SENSOR) &&
@@ -206,6 +228,34 @@ const char *abs_param_error_text(int code);
               \let nose_ok = abs_nose_usable(\old(in->nose_pulses) <= s->nose_max_pulses ? 1 : 0, s->nose_dead);
               abs_ref(\old(s->ref_mmps), nose_ok == 1 ? s->ref_ramp_mmps : s->ref_fault_ramp_mmps,
                       s->wheel_mmps, s->nose_mmps, nose_ok);
+    ensures SR_17_count: s->press_bad ==
+              abs_count(abs_press_disagree(\old(in->brake_pressure_adc) < ABS_ADC_MAX ? 1 : 0,
+                                           \old(s->cmd_q8) / 256, \old(in->brake_pressure_adc),
+                                           s->press_scale_q12, s->press_tol_dac),
+                        \old(s->press_bad), s->press_fault_periods);
+    ensures SR_17_latched: \old(s->press_dead) == 1 ==> s->press_dead == 1;
+    ensures SR_17_declared: s->press_dead == 1 <==>
+              (\old(s->press_dead) == 1 || s->press_bad == s->press_fault_periods);
+    ensures SR_17_fault_discrete: s->press_dead == 1 ==> abs_fault_set(out->faults, ABS_FAULT_BRAKE_PRESSURE);
+    ensures SR_17_onset_from_command: s->press_dead == 1 && s->onset_dac != \old(s->onset_dac) ==>
+              s->onset_dac == \old(s->cmd_q8) / 256;
+    ensures SR_18_nose_count: s->nose_same ==
+              abs_count(abs_count_repeats(s->wow, \old(in->nose_pulses) <= s->nose_max_pulses ? 1 : 0,
+                                         \old(in->nose_pulses), \old(s->nose_ring[s->head])),
+                        \old(s->nose_same), s->stuck_periods);
+    ensures SR_19_count: s->wow_bad ==
+              abs_count(abs_wow_implausible(\old(in->weight_on_wheels) <= 1 ? \old(in->weight_on_wheels) : \old(s->wow),
+                                            \old(in->wheel_pulses) <= s->wheel_max_pulses ? 1 : 0,
+                                            abs_nose_usable(\old(in->nose_pulses) <= s->nose_max_pulses ? 1 : 0,
+                                                            \old(s->nose_dead)), \old(abs_demand(in)),
+                                            s->wheel_mmps, s->nose_mmps, \old(p->low_speed_mmps),
+                                            \old(p->spinup_ratio_q10)),
+                        \old(s->wow_bad), s->wow_dead_periods);
+    ensures SR_19_latched: \old(s->wow_dead) == 1 ==> s->wow_dead == 1;
+    ensures SR_19_declared: s->wow_dead == 1 <==>
+              (\old(s->wow_dead) == 1 || s->wow_bad == s->wow_dead_periods);
+    ensures SR_19_ground: s->wow_dead == 1 ==> s->wow == 1 && out->situation != ABS_SIT_AIRBORNE &&
+              abs_fault_set(out->faults, ABS_FAULT_WOW);
     ensures SR_13_disarmed_passthrough: \old(in->abs_switch) != 1 && out->situation == ABS_SIT_INCREASE ==>
               out->valve_dac == \old(abs_demand(in)) && out->antiskid_inop == 1;
 */

@@ -9,11 +9,19 @@
  * antiskid inop annunciated within the monitor's time, then manual braking
  * (the pedal passes through), so the stop is abs=off's plus the braking
  * lost before the declaration.
+ *
+ * The FMEA monitors (SR-17..SR-19) close cases measured the same way:
+ * a nose count stuck from 5 s (not stopped, no fault), WOW stuck in the air
+ * (1E for the whole roll, not stopped), a transducer reading 0 (x1.44 on
+ * wet), a valve stuck closed (no braking, no fault) and a wheel count stuck
+ * from 0.5 s on snow (not stopped, no fault). Each is run here with its
+ * fault injected by a [faults] key on a default scenario.
  */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <cmocka.h>
@@ -76,6 +84,103 @@ static void test_SR_15_dead_wheel_sensor_during_modulation_wet(void **state)
     check_wheel_sensor_safe_state("scenarios/fault_wheel_sensor_late_on.ini", 5.0, 1.06);
 }
 
+/* Runs base (a default scenario) with one [faults] key at onset_s, and the
+ * base itself. */
+static void run_with_fault(const char *base, const char *key, double onset_s,
+                           sim_summary_t *faulty, sim_summary_t *nominal)
+{
+    char dir[TEST_PATH_MAX];
+    char path[TEST_PATH_MAX];
+    char *text = test_read_file(base);
+    assert_non_null(text);
+    static char buf[16384];
+    const int n = snprintf(buf, sizeof buf, "%s\n[faults]\n%s = %.3f\n", text, key, onset_s);
+    assert_true(n > 0 && (size_t)n < sizeof buf);
+    free(text);
+    test_make_scratch_dir(dir, sizeof dir);
+    assert_int_equal(test_write_file(dir, "fault.ini", buf, path, sizeof path), 0);
+    test_run_scenario(path, faulty);
+    test_run_scenario(base, nominal);
+    test_remove_tree(dir);
+}
+
+/* The safe state of a declared failure: the bit raised within latency_max_s
+ * of the onset, stopped within max_ratio of the fault-free run. */
+static void check_declared(const char *what, const sim_summary_t *f, const sim_summary_t *n,
+                           unsigned bit, double latency_max_s, double max_ratio)
+{
+    if ((f->faults_seen & bit) == 0u) {
+        fail_msg("%s: fault bit 0x%x not raised (faults 0x%x)", what, bit, f->faults_seen);
+    }
+    if (f->annunciation_latency_s < 0.0 || f->annunciation_latency_s > latency_max_s) {
+        fail_msg("%s: annunciated after %.3f s, bound %.3f s", what, f->annunciation_latency_s,
+                 latency_max_s);
+    }
+    if (max_ratio > 0.0 && (!f->stopped || f->stop_distance_m > max_ratio * n->stop_distance_m)) {
+        fail_msg("%s: %s %.1f m against %.1f m fault-free (bound x%.2f)", what,
+                 f->stopped ? "stopped at" : "not stopped after", f->stop_distance_m,
+                 n->stop_distance_m, max_ratio);
+    }
+}
+
+/* SR-18: nose count stuck from 5 s on wet; before: not stopped, no fault.
+ * Measured: NOSE after 0.298 s, x0.996 (the reference on the fault ramp). */
+static void test_SR_18_stuck_nose_count_wet(void **state)
+{
+    (void)state;
+    sim_summary_t f, n;
+    run_with_fault("scenarios/wet_on.ini", "nose_sensor_stuck_time_s", 5.0, &f, &n);
+    check_declared("nose stuck, wet, 5 s", &f, &n, ABS_FAULT_NOSE_SENSOR, 0.35, 1.05);
+}
+
+/* SR-18: wheel count stuck from 0.5 s on snow; before: not stopped, no
+ * fault. Measured: WHEEL after 0.298 s, x1.256 (manual braking from then
+ * on, as abs=off: 1900.5 m). */
+static void test_SR_18_stuck_wheel_count_snow(void **state)
+{
+    (void)state;
+    sim_summary_t f, n, off;
+    run_with_fault("scenarios/snow_on.ini", "main_sensor_stuck_time_s", 0.5, &f, &n);
+    check_declared("wheel stuck, snow, 0.5 s", &f, &n, ABS_FAULT_WHEEL_SENSOR, 0.35, 1.30);
+    test_run_scenario_as("scenarios/snow_on.ini", SIM_ABS_OFF, &off);
+    assert_true(f.stop_distance_m <= 1.02 * off.stop_distance_m);
+}
+
+/* SR-19: WOW stuck in the air from the start on dry; before: 1E for the
+ * whole roll, not stopped. Measured: WOW at nose-wheel touchdown + 0.2 s
+ * (1.396 s after the onset), x1.048. */
+static void test_SR_19_wow_stuck_air_dry(void **state)
+{
+    (void)state;
+    sim_summary_t f, n;
+    run_with_fault("scenarios/dry_on.ini", "wow_stuck_air_time_s", 0.0, &f, &n);
+    check_declared("WOW stuck air, dry, 0 s", &f, &n, ABS_FAULT_WOW, 2.0, 1.08);
+    assert_int_equal(f.wheels_locked, 0);
+}
+
+/* SR-17: transducer reading 0 from 0.5 s on wet; before: x1.587, no fault.
+ * Measured: BRAKE_PRESSURE after 1.22 s (the first 0.2 s with a command
+ * 1 MPa above the reading), x1.011. */
+static void test_SR_17_pressure_reading_zero_wet(void **state)
+{
+    (void)state;
+    sim_summary_t f, n;
+    run_with_fault("scenarios/wet_on.ini", "pressure_zero_time_s", 0.5, &f, &n);
+    check_declared("pressure reads 0, wet, 0.5 s", &f, &n, ABS_FAULT_BRAKE_PRESSURE, 1.5, 1.04);
+}
+
+/* SR-17, SYS-10: valve stuck closed from 5 s on wet: no braking is left
+ * (no alternate brake in the model), but it is annunciated within SYS-10's
+ * 0.3 s; before: no fault. */
+static void test_SR_17_valve_stuck_closed_annunciated(void **state)
+{
+    (void)state;
+    sim_summary_t f, n;
+    run_with_fault("scenarios/wet_on.ini", "valve_closed_time_s", 5.0, &f, &n);
+    check_declared("valve closed, wet, 5 s", &f, &n, ABS_FAULT_BRAKE_PRESSURE, 0.3, 0.0);
+    assert_int_equal(f.stopped, 0);
+}
+
 /* SR-11: a control period inside the documented range whose one-count
  * deceleration swamps decel_enter (0.5 ms: 53.7 m/s2 per pulse) is refused
  * at load, naming the key; before, the unit accepted it and barely braked
@@ -104,6 +209,11 @@ int main(void)
         cmocka_unit_test(test_SR_15_dead_wheel_sensor_from_touchdown_dry),
         cmocka_unit_test(test_SR_15_dead_wheel_sensor_during_modulation_wet),
         cmocka_unit_test(test_SR_11_coarse_control_period_refused_at_load),
+        cmocka_unit_test(test_SR_17_pressure_reading_zero_wet),
+        cmocka_unit_test(test_SR_17_valve_stuck_closed_annunciated),
+        cmocka_unit_test(test_SR_18_stuck_nose_count_wet),
+        cmocka_unit_test(test_SR_18_stuck_wheel_count_snow),
+        cmocka_unit_test(test_SR_19_wow_stuck_air_dry),
     };
     return cmocka_run_group_tests_name("fault_safe_states", tests, NULL, NULL);
 }

@@ -9,64 +9,8 @@
 
 #include <cmocka.h>
 
+#include "abs_rig.h"
 #include "abs_unit.h"
-
-#define TWO_PI 6.283185307179586
-
-typedef struct rig {
-    abs_params_t p;
-    abs_state_t s;
-    abs_output_t out;
-    double wheel_frac; /* pulse carry, as a real sensor counter */
-    double nose_frac;
-    uint16_t last_dac;
-} rig_t;
-
-static const abs_io_config_t IO = {2000u, 4096u, 560u, 4096u, 340u, 25000u, 20684u};
-
-static void rig_init(rig_t *r)
-{
-    memset(r, 0, sizeof *r);
-    abs_params_default(&r->p, &IO);
-    assert_int_equal(abs_init(&r->s, &r->p), ABS_PARAM_OK);
-}
-
-static uint16_t pulses(double v_mps, double r_m, uint16_t ppr, double *frac)
-{
-    double x = v_mps * 0.002 / (TWO_PI * r_m) * ppr + *frac;
-    double n = (double)(long)x;
-    *frac = x - n;
-    return (uint16_t)n;
-}
-
-/* One period with wheel / nose surface speeds, pedal count and discretes. */
-static const abs_output_t *rig_step(rig_t *r, double wheel_mps, double nose_mps, uint16_t pedal,
-                                    uint8_t wow, uint8_t armed)
-{
-    abs_frame_t f;
-    f.wheel_pulses = pulses(wheel_mps, 0.56, 4096u, &r->wheel_frac);
-    f.nose_pulses = pulses(nose_mps, 0.34, 4096u, &r->nose_frac);
-    f.pedal_adc = pedal;
-    f.brake_pressure_adc = 500u;
-    f.weight_on_wheels = wow;
-    f.abs_switch = armed;
-    r->last_dac = r->out.valve_dac;
-    abs_step(&r->s, &r->p, &f, &r->out);
-    return &r->out;
-}
-
-/* On ground, spun up, braking at small slip until the command reaches demand. */
-static void rig_rollout(rig_t *r, double v)
-{
-    for (int i = 0; i < 5000; i++) {
-        rig_step(r, v * 0.97, v, 1023u, 1u, 1u);
-        if (i > 50 && r->out.situation == ABS_SIT_INCREASE && r->out.valve_dac == 4095u) {
-            break;
-        }
-    }
-    assert_int_equal(r->out.situation, ABS_SIT_INCREASE);
-    assert_int_equal(r->out.valve_dac, 4095u);
-}
 
 /* ---------- init ---------- */
 
@@ -86,7 +30,7 @@ static int init_with(void (*edit)(abs_params_t *))
 {
     abs_params_t p;
     abs_state_t s;
-    abs_params_default(&p, &IO);
+    abs_params_default(&p, &RIG_IO);
     edit(&p);
     int rc = abs_init(&s, &p);
     if (rc != ABS_PARAM_OK) {
@@ -236,7 +180,7 @@ static void test_rate_saturates_at_full_scale_per_period(void **state)
     (void)state;
     abs_params_t p;
     abs_state_t s;
-    abs_params_default(&p, &IO);
+    abs_params_default(&p, &RIG_IO);
     p.io.period_us = 5000u;
     p.drop_rate_kpa_per_s = 10000000u;
     assert_int_equal(abs_init(&s, &p), ABS_PARAM_OK);
@@ -244,7 +188,7 @@ static void test_rate_saturates_at_full_scale_per_period(void **state)
     assert_true(s.release_q8 < ABS_CMD_Q8_MAX);
     /* and one below a Q8 count per period is raised to one (a set the
      * quantization check then refuses, with its constants derived) */
-    abs_params_default(&p, &IO);
+    abs_params_default(&p, &RIG_IO);
     p.io.period_us = 600u;
     p.io.supply_kpa = 65535u;
     p.release_rate_kpa_per_s = 100u;
@@ -259,7 +203,7 @@ static void test_SR_11_lock_gap_refused(void **state)
     (void)state;
     assert_int_equal(init_with(e_lock_gap), ABS_PARAM_SPEED);
     abs_params_t p;
-    abs_params_default(&p, &IO);
+    abs_params_default(&p, &RIG_IO);
     assert_true(p.lock_min_speed_mmps <= p.low_speed_mmps);
 }
 
@@ -312,13 +256,13 @@ static void test_SR_04_no_spinup_release_until_timeout(void **state)
     (void)state;
     rig_t r;
     memset(&r, 0, sizeof r);
-    abs_params_default(&r.p, &IO);
+    abs_params_default(&r.p, &RIG_IO);
     /* a timeout shorter than the wheel-sensor monitor's (SR-15), which would
      * otherwise declare a wheel that never turns a failed sensor first */
     r.p.spinup_timeout_ms = 1000u;
     assert_int_equal(abs_init(&r.s, &r.p), ABS_PARAM_OK);
     /* touchdown: weight on wheels, wheels not turning, nose turning */
-    const uint32_t timeout = (uint32_t)r.p.spinup_timeout_ms * 1000u / IO.period_us;
+    const uint32_t timeout = (uint32_t)r.p.spinup_timeout_ms * 1000u / RIG_IO.period_us;
     for (uint32_t i = 1; i < timeout; i++) {
         const abs_output_t *o = rig_step(&r, 0.0, 70.0, 1023u, 1u, 1u);
         assert_int_equal(o->situation, ABS_SIT_NO_SPINUP);
