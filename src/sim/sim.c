@@ -248,8 +248,9 @@ static int plant_period(sim_run_ctx_t *c, char *err, size_t len)
                               c->plant.main_omega_radps * sc->plant.main_wheel.radius_m,
                               c->aux.main_normal_n,  c->aux.mu_peak_available,
                               c->pedal,              c->valve_cmd_pa,
-                              c->plant.brake_pressure_pa, c->out.faults,
-                              c->out.antiskid_inop};
+                              hwio_valve_command_pa(sc, c->out.valve_dac),
+                              c->plant.brake_pressure_pa, c->out.situation,
+                              c->out.faults,         c->out.antiskid_inop};
     sys_monitor_period(&c->sys, &smp);
     return SIM_OK;
 }

@@ -16,6 +16,9 @@
 #define QUIET_SETTLE_S 0.2
 #define QUIET_PRESSURE_PA 0.5e6
 #define STOP_RATIO_MAX 1.10
+#define TRACK_TOL_PA 1.0e6
+#define TRACK_ANNUNCIATE_BY_S 0.3
+#define WOW_LOADED_S 3.5
 
 #define SYS_MON_TEXT(id, text) text,
 static const char *const ids[SYS_MON_COUNT] = {SYS_MON_IDS(SYS_MON_TEXT)};
@@ -36,6 +39,9 @@ void sys_monitor_init(sys_monitor_t *m, int enabled)
     m->loaded_since_s = -1.0;
     m->spun_up = 0;
     m->quiet_start_s = -1.0;
+    m->track_start_s = -1.0;
+    m->track_annunciated = 0;
+    m->loaded_run_s = -1.0;
 }
 
 static void flag(sys_monitor_t *m, int bit)
@@ -108,6 +114,40 @@ static void check_quiet(sys_monitor_t *m, const sys_sample_t *s)
     }
 }
 
+/* SYS-10: a pressure that does not follow the command is annunciated. */
+static void check_tracking(sys_monitor_t *m, const sys_sample_t *s)
+{
+    const double dev = s->brake_pressure_pa - s->unit_command_pa;
+    if (!(dev > TRACK_TOL_PA || dev < -TRACK_TOL_PA)) {
+        m->track_start_s = -1.0;
+        return;
+    }
+    if (m->track_start_s < 0.0) {
+        m->track_start_s = s->t_s;
+        m->track_annunciated = 0;
+    }
+    m->track_annunciated |= s->faults != 0u;
+    if (s->t_s - m->track_start_s >= TRACK_ANNUNCIATE_BY_S && !m->track_annunciated) {
+        flag(m, SYS_MON_BIT_SYS_10);
+    }
+}
+
+/* SYS-13: on the ground for 3.5 s with the pedal pressed, never 1E. */
+static void check_touchdown_protection(sys_monitor_t *m, const sys_sample_t *s)
+{
+    if (!(s->main_normal_n > 0.0)) {
+        m->loaded_run_s = -1.0;
+        return;
+    }
+    if (m->loaded_run_s < 0.0) {
+        m->loaded_run_s = s->t_s;
+    }
+    if (s->t_s - m->loaded_run_s >= WOW_LOADED_S && s->pedal > WITHHELD_PEDAL &&
+        s->situation == 1u) {
+        flag(m, SYS_MON_BIT_SYS_13);
+    }
+}
+
 void sys_monitor_period(sys_monitor_t *m, const sys_sample_t *s)
 {
     if (!m->enabled) {
@@ -117,6 +157,8 @@ void sys_monitor_period(sys_monitor_t *m, const sys_sample_t *s)
     check_withheld(m, s, annunciated);
     check_lock(m, s, annunciated);
     check_quiet(m, s);
+    check_tracking(m, s);
+    check_touchdown_protection(m, s);
 }
 
 void sys_monitor_finish(sys_monitor_t *m, int nominal, uint32_t faults_seen, int inop_seen,

@@ -14,6 +14,11 @@
  *    mu_peak >= 0.1) lasts longer than 0.1 s;
  *  - SYS-06: with no pedal demand, or airborne, for 0.2 s, the brake
  *    pressure stays at or below 0.5 MPa;
+ *  - SYS-10: a disagreement of more than 1 MPa between the brake pressure
+ *    and the unit's command (before any valve fault) raises a fault bit
+ *    within 0.3 s of its start (or ends before);
+ *  - SYS-13: with the gear loaded for 3.5 s and the pedal above 0.5,
+ *    touchdown protection (1E) does not withhold the brakes (abs=on);
  *  - SYS-09: a run without an injected fault, armed, raises no fault bit and
  *    no antiskid_inop (abs=on);
  *  - SYS-01 (needs the ideal run, sys_monitor_finish): a run without an
@@ -29,7 +34,8 @@
 
 /* Requirement IDs the monitor reports, one bit each. */
 #define SYS_MON_IDS(X) X(SR_05, "SR-05") X(SYS_01, "SYS-01") X(SYS_02, "SYS-02") \
-    X(SYS_05, "SYS-05") X(SYS_06, "SYS-06") X(SYS_09, "SYS-09")
+    X(SYS_05, "SYS-05") X(SYS_06, "SYS-06") X(SYS_09, "SYS-09") X(SYS_10, "SYS-10") \
+    X(SYS_13, "SYS-13")
 
 #define SYS_MON_ENUM(id, text) SYS_MON_BIT_##id,
 enum { SYS_MON_IDS(SYS_MON_ENUM) SYS_MON_COUNT };
@@ -43,8 +49,10 @@ typedef struct sys_sample {
     double main_normal_n;
     double mu_peak;           /* mu_peak_available */
     double pedal;             /* demand 0..1 */
-    double valve_command_pa;
+    double valve_command_pa;  /* what the valve applies (after its injected faults) */
+    double unit_command_pa;   /* what the unit commanded (its DAC count in Pa) */
     double brake_pressure_pa;
+    uint32_t situation;       /* 1..10, 0 for units without situations */
     uint32_t faults;
     uint32_t antiskid_inop;
 } sys_sample_t;
@@ -58,6 +66,9 @@ typedef struct sys_monitor {
     double loaded_since_s;     /* first loaded period, < 0 before touchdown */
     int spun_up;
     double quiet_start_s;      /* < 0: demand present and loaded */
+    double track_start_s;      /* < 0: brake pressure follows the unit's command */
+    int track_annunciated;     /* a fault bit since the disagreement started */
+    double loaded_run_s;       /* start of the current loaded interval, < 0 when unloaded */
 } sys_monitor_t;
 
 void sys_monitor_init(sys_monitor_t *m, int enabled);

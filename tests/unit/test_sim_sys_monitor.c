@@ -13,10 +13,15 @@
 
 #define DT 0.002
 
-/* A loaded wheel at 50 m/s, full pedal, brake at 10 MPa, nothing annunciated. */
+/* A loaded wheel at 50 m/s, full pedal, brake at 10 MPa as commanded,
+ * situation 10E, nothing annunciated. */
 static sys_sample_t braking(double t)
 {
-    sys_sample_t s = {t, 50.0, 45.0, 3e5, 0.8, 1.0, 10e6, 10e6, 0u, 0u};
+    sys_sample_t s = {.t_s = t, .ground_speed_mps = 50.0, .wheel_speed_mps = 45.0,
+                      .main_normal_n = 3e5, .mu_peak = 0.8, .pedal = 1.0,
+                      .valve_command_pa = 10e6, .unit_command_pa = 10e6,
+                      .brake_pressure_pa = 10e6, .situation = 10u, .faults = 0u,
+                      .antiskid_inop = 0u};
     return s;
 }
 
@@ -87,6 +92,8 @@ static void pressure_decaying(sys_sample_t *s, double t)
 {
     if (t >= 1.0) {
         s->pedal = 0.0;
+        s->valve_command_pa = 0.0;
+        s->unit_command_pa = 0.0;
         s->brake_pressure_pa = t >= 1.15 ? 0.2e6 : 10e6; /* released within the settle time */
     }
 }
@@ -115,6 +122,53 @@ static void test_SYS_06_pressure_without_demand(void **state)
     (void)state;
     assert_true(run(pressure_no_demand, 2.0) & (1u << SYS_MON_BIT_SYS_06));
     assert_int_equal(run(pressure_decaying, 2.0), 0u);
+}
+
+/* pressure lost from 1 s (the valve closed), never annunciated */
+static void track_lost(sys_sample_t *s, double t) { if (t >= 1.0) { s->brake_pressure_pa = 0.0; } }
+/* the same, a fault bit from 1.28 s (0.28 s after the start) */
+static void track_lost_declared(sys_sample_t *s, double t)
+{
+    track_lost(s, t);
+    if (t >= 1.28) { s->faults = 0x20u; }
+}
+/* the same, declared at 1.32 s: too late */
+static void track_lost_late(sys_sample_t *s, double t)
+{
+    track_lost(s, t);
+    if (t >= 1.32) { s->faults = 0x20u; }
+}
+/* 0.9 MPa above the command for ever, and a 1.5 MPa excursion of 0.28 s */
+static void track_inside(sys_sample_t *s, double t)
+{
+    s->brake_pressure_pa = 10.9e6;
+    if (t >= 1.0 && t < 1.28) { s->brake_pressure_pa = 11.5e6; }
+}
+
+static void test_SYS_10_pressure_not_following_command(void **state)
+{
+    (void)state;
+    const uint32_t bit = 1u << SYS_MON_BIT_SYS_10;
+    assert_true(run(track_lost, 3.0) & bit);
+    assert_false(run(track_lost_declared, 3.0) & bit);
+    assert_true(run(track_lost_late, 3.0) & bit);
+    assert_false(run(track_inside, 3.0) & bit);
+    assert_false(run(none, 3.0) & bit);
+}
+
+/* 1E on the loaded gear with the pedal pressed: from 0 s on, or until 3.4 s */
+static void airborne_on_ground(sys_sample_t *s, double t) { (void)t; s->situation = 1u; }
+static void airborne_until_3p4(sys_sample_t *s, double t) { if (t < 3.4) { s->situation = 1u; } }
+/* the same with the pedal released: nothing withheld */
+static void airborne_no_pedal(sys_sample_t *s, double t) { (void)t; s->situation = 1u; s->pedal = 0.4; }
+
+static void test_SYS_13_touchdown_protection_on_ground(void **state)
+{
+    (void)state;
+    const uint32_t bit = 1u << SYS_MON_BIT_SYS_13;
+    assert_true(run(airborne_on_ground, 5.0) & bit);
+    assert_false(run(airborne_until_3p4, 5.0) & bit);
+    assert_false(run(airborne_no_pedal, 5.0) & bit);
 }
 
 static void test_run_level_checks(void **state)
@@ -159,6 +213,8 @@ int main(void)
         cmocka_unit_test(test_SYS_02_withheld_braking),
         cmocka_unit_test(test_SYS_05_lock_while_protected),
         cmocka_unit_test(test_SYS_06_pressure_without_demand),
+        cmocka_unit_test(test_SYS_10_pressure_not_following_command),
+        cmocka_unit_test(test_SYS_13_touchdown_protection_on_ground),
         cmocka_unit_test(test_run_level_checks),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
