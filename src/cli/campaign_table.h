@@ -10,10 +10,20 @@
 
 #include "run_one.h"
 #include "scenario_ini.h"
+#include "sha256.h"
+
+typedef enum campaign_state {
+    CAMPAIGN_PENDING,     /* not run (yet) */
+    CAMPAIGN_DONE,        /* ran in this campaign: result holds its outcome */
+    CAMPAIGN_SKIPPED,     /* --resume: complete on disk, result read back */
+    CAMPAIGN_INTERRUPTED  /* killed when the campaign was stopped */
+} campaign_state_t;
 
 typedef struct campaign_entry {
     const char *path;      /* scenario file */
     scenario_file_t file;  /* as loaded */
+    char input_sha256[SHA256_HEX_LEN]; /* of the file's bytes (with --out) */
+    campaign_state_t state;
     run_result_t result;
 } campaign_entry_t;
 

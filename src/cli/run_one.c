@@ -53,7 +53,7 @@ int run_one(const scenario_file_t *f, const char *source_path, const char *out_d
     if (out_dir_make(out_dir, msg, sizeof msg) != 0) {
         return output_failed(r, &set, out_dir, 0, msg);
     }
-    FILE *trace = out_set_open(&set, out_dir, "trace.csv", msg, sizeof msg);
+    FILE *trace = out_set_open(&set, out_dir, RUN_ONE_TRACE, msg, sizeof msg);
     if (trace == NULL) {
         return output_failed(r, &set, out_dir, created_dir, msg);
     }
@@ -70,7 +70,7 @@ int run_one(const scenario_file_t *f, const char *source_path, const char *out_d
         discard(&set, out_dir, created_dir);
         return sim_failed(r, rc, f->name, msg);
     }
-    FILE *summary = out_set_open(&set, out_dir, "summary.json", msg, sizeof msg);
+    FILE *summary = out_set_open(&set, out_dir, RUN_ONE_SUMMARY, msg, sizeof msg);
     if (summary == NULL) {
         return output_failed(r, &set, out_dir, created_dir, msg);
     }

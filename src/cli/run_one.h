@@ -12,6 +12,10 @@
 #include "sim.h"
 
 #define RUN_ERR_MAX 1024
+/* What a successful run writes into its folder (the manifest's files). */
+#define RUN_ONE_TRACE "trace.csv"
+#define RUN_ONE_SUMMARY "summary.json"
+#define RUN_ONE_FILES RUN_ONE_TRACE "," RUN_ONE_SUMMARY
 
 typedef struct run_result {
     int status;            /* CLI_EXIT_* */
