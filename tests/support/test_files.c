@@ -128,7 +128,7 @@ int test_count_entries(const char *dir)
 /* The skidproof binary of the same build as this test: <BUILD>/skidproof
  * for a test at <BUILD>/tests/<group>/<name> (so a coverage build in
  * build/cov runs build/cov/skidproof); build/skidproof otherwise. */
-static const char *cli_binary(void)
+const char *test_cli_binary(void)
 {
     static char path[TEST_PATH_MAX];
     ssize_t n = readlink("/proc/self/exe", path, sizeof path - 1);
@@ -152,7 +152,7 @@ static const char *cli_binary(void)
 
 int test_run_cli(const char *const *args, const char *out_path, char **err_text)
 {
-    const char *bin = cli_binary();
+    const char *bin = test_cli_binary();
     char err_file[] = "/tmp/skidproof-cli-stderr-XXXXXX";
     int err_fd = mkstemp(err_file);
     if (err_fd < 0) {

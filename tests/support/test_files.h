@@ -42,4 +42,7 @@ int test_count_entries(const char *dir);
  * string *err_text (may be NULL). Returns the exit status, or -1. */
 int test_run_cli(const char *const *args, const char *out_path, char **err_text);
 
+/* Path of that binary (for tests that start it themselves). */
+const char *test_cli_binary(void);
+
 #endif /* SKIDPROOF_TEST_FILES_H */

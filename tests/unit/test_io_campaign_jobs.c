@@ -1,0 +1,506 @@
+/*
+ * test_io_campaign_jobs.c -- `skidproof campaign -j N` and its --out
+ * directory, end to end (build/skidproof, run from the repository root):
+ *  - -j 2 (and more workers than runs) gives the same bytes as -j 1: the
+ *    stdout tables, campaign.csv, manifest.tsv, every scenario folder and
+ *    the exit status;
+ *  - a campaign on a directory another process has locked exits 3 at once,
+ *    naming the directory;
+ *  - stale out_set temporaries are removed, other files kept;
+ *  - --resume reruns nothing that is complete and unchanged, reruns what
+ *    changed or lost a file, and writes the same campaign.csv;
+ *  - SIGINT after the first run leaves a manifest listing only complete
+ *    runs, no temporaries and no campaign.csv, and exits 130; --resume
+ *    then completes the campaign with the bytes of an uninterrupted one;
+ *  - bad options and a malformed manifest are refused.
+ */
+#include <dirent.h>
+#include <fcntl.h>
+#include <setjmp.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <cmocka.h>
+
+#include "out_guard.h"
+#include "test_files.h"
+
+/* Short landings of the default campaign, in sorted order. */
+static const char *const g_scen[] = {"scenarios/dry_off.ini", "scenarios/dry_on.ini",
+                                     "scenarios/wet_off.ini", "scenarios/wet_on.ini"};
+#define N_SCEN 4
+
+static void join(char *buf, size_t len, const char *a, const char *b)
+{
+    int n = snprintf(buf, len, "%s/%s", a, b);
+    assert_true(n > 0 && (size_t)n < len);
+}
+
+/* campaign <scenarios> --out out [extra...]; stdout to table. */
+static int campaign(const char *out, const char *table, const char *const *extra, char **err)
+{
+    const char *args[24];
+    size_t n = 0;
+    args[n++] = "campaign";
+    for (size_t i = 0; i < N_SCEN; i++) {
+        args[n++] = g_scen[i];
+    }
+    args[n++] = "--out";
+    args[n++] = out;
+    for (size_t i = 0; extra != NULL && extra[i] != NULL && n < 23; i++) {
+        args[n++] = extra[i];
+    }
+    args[n] = NULL;
+    return test_run_cli(args, table, err);
+}
+
+static void assert_same_file(const char *a, const char *b)
+{
+    char *x = test_read_file(a);
+    char *y = test_read_file(b);
+    if (x == NULL || y == NULL || strcmp(x, y) != 0) {
+        fail_msg("%s and %s differ (or are missing)", a, b);
+    }
+    free(x);
+    free(y);
+}
+
+/* Every file under a has the same bytes under b, and the entry counts
+ * match (one level of folders: the campaign layout). */
+static void assert_same_tree(const char *a, const char *b)
+{
+    assert_int_equal(test_count_entries(a), test_count_entries(b));
+    DIR *d = opendir(a);
+    assert_non_null(d);
+    const struct dirent *e;
+    while ((e = readdir(d)) != NULL) {
+        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0) {
+            continue;
+        }
+        char pa[TEST_PATH_MAX];
+        char pb[TEST_PATH_MAX];
+        join(pa, sizeof pa, a, e->d_name);
+        join(pb, sizeof pb, b, e->d_name);
+        struct stat st;
+        assert_int_equal(stat(pa, &st), 0);
+        if (S_ISDIR(st.st_mode)) {
+            assert_same_tree(pa, pb);
+        } else {
+            assert_same_file(pa, pb);
+        }
+    }
+    (void)closedir(d);
+}
+
+/* Number of out_set temporaries under dir (one level of folders). */
+static int count_temporaries(const char *dir)
+{
+    DIR *d = opendir(dir);
+    if (d == NULL) {
+        return 0;
+    }
+    int count = 0;
+    const struct dirent *e;
+    while ((e = readdir(d)) != NULL) {
+        char p[TEST_PATH_MAX];
+        struct stat st;
+        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0) {
+            continue;
+        }
+        count += out_is_temporary(e->d_name);
+        join(p, sizeof p, dir, e->d_name);
+        if (stat(p, &st) == 0 && S_ISDIR(st.st_mode)) {
+            count += count_temporaries(p);
+        }
+    }
+    (void)closedir(d);
+    return count;
+}
+
+static ino_t inode_of(const char *dir, const char *rel)
+{
+    char p[TEST_PATH_MAX];
+    join(p, sizeof p, dir, rel);
+    struct stat st;
+    return stat(p, &st) == 0 ? st.st_ino : 0;
+}
+
+/* Rows of manifest text with the given status column ("\tok\t"). */
+static int count_rows(const char *manifest, const char *status_col)
+{
+    int n = 0;
+    for (const char *p = manifest; (p = strstr(p, status_col)) != NULL; p++) {
+        n++;
+    }
+    return n;
+}
+
+static char g_ref[TEST_PATH_MAX];       /* the -j 1 campaign */
+static char g_ref_table[TEST_PATH_MAX]; /* its stdout */
+
+static int setup(void **state)
+{
+    if (test_scratch_setup(state) != 0) {
+        return -1;
+    }
+    join(g_ref, sizeof g_ref, test_scratch_dir, "ref");
+    join(g_ref_table, sizeof g_ref_table, test_scratch_dir, "ref.txt");
+    const char *j1[] = {"-j", "1", NULL};
+    return campaign(g_ref, g_ref_table, j1, NULL) == 0 ? 0 : -1;
+}
+
+static void test_parallel_equals_serial_byte_for_byte(void **state)
+{
+    (void)state;
+    const char *const workers[] = {"2", "7"};
+    for (size_t k = 0; k < 2; k++) {
+        char out[TEST_PATH_MAX];
+        char table[TEST_PATH_MAX];
+        char name[32];
+        (void)snprintf(name, sizeof name, "par%s", workers[k]);
+        join(out, sizeof out, test_scratch_dir, name);
+        (void)snprintf(name, sizeof name, "par%s.txt", workers[k]);
+        join(table, sizeof table, test_scratch_dir, name);
+        const char *extra[] = {"-j", workers[k], NULL};
+        assert_int_equal(campaign(out, table, extra, NULL), 0);
+        assert_same_file(table, g_ref_table);
+        assert_same_tree(out, g_ref);
+    }
+    /* The reference has what the layout promises. */
+    char p[TEST_PATH_MAX];
+    join(p, sizeof p, g_ref, "manifest.tsv");
+    char *m = test_read_file(p);
+    assert_non_null(m);
+    assert_int_equal(count_rows(m, "\tok\ttrace.csv,summary.json\n"), N_SCEN);
+    free(m);
+    assert_int_equal(test_count_entries(g_ref), N_SCEN + 3); /* + csv, manifest, lock */
+}
+
+static void test_failed_run_same_status_in_parallel(void **state)
+{
+    (void)state;
+    char bad[TEST_PATH_MAX];
+    assert_int_equal(test_write_file(test_scratch_dir, "bottom_off.ini",
+                                     "[scenario]\nabs_unit = off\n[touchdown]\nsink_rate_mps = 4\n"
+                                     "[main_strut]\nspring_force_scale_n = 1000\n"
+                                     "damping_quad_ns2pm2 = 0\ndamping_linear_nspm = 0\n",
+                                     bad, sizeof bad), 0);
+    char out1[TEST_PATH_MAX];
+    char out2[TEST_PATH_MAX];
+    char t1[TEST_PATH_MAX];
+    char t2[TEST_PATH_MAX];
+    join(out1, sizeof out1, test_scratch_dir, "fail1");
+    join(out2, sizeof out2, test_scratch_dir, "fail2");
+    join(t1, sizeof t1, test_scratch_dir, "fail1.txt");
+    join(t2, sizeof t2, test_scratch_dir, "fail2.txt");
+    const char *a1[] = {"campaign", bad, "scenarios/dry_on.ini", "-j", "1", "--out", out1, NULL};
+    const char *a2[] = {"campaign", bad, "scenarios/dry_on.ini", "-j2", "--out", out2, NULL};
+    assert_int_equal(test_run_cli(a1, t1, NULL), 1);
+    assert_int_equal(test_run_cli(a2, t2, NULL), 1);
+    assert_same_file(t1, t2);
+    assert_same_tree(out1, out2);
+    char p[TEST_PATH_MAX];
+    join(p, sizeof p, out2, "manifest.tsv");
+    char *m = test_read_file(p);
+    assert_non_null(m);
+    assert_non_null(strstr(m, "\nbottom_off\t"));
+    assert_int_equal(count_rows(m, "\tfailed\t-\n"), 1);
+    free(m);
+}
+
+static void test_locked_directory_exits_3(void **state)
+{
+    (void)state;
+    char out[TEST_PATH_MAX];
+    char err_buf[512];
+    join(out, sizeof out, test_scratch_dir, "locked");
+    assert_int_equal(mkdir(out, 0777), 0);
+    int fd = -1;
+    assert_int_equal(out_dir_lock(out, &fd, err_buf, sizeof err_buf), 0);
+    char *err = NULL;
+    int rc = campaign(out, NULL, NULL, &err);
+    out_dir_unlock(fd);
+    if (rc != 3 || err == NULL || strstr(err, out) == NULL
+        || strstr(err, "in use by another campaign") == NULL) {
+        fail_msg("status %d, stderr: %s", rc, err != NULL ? err : "(none)");
+    }
+    free(err);
+    assert_int_equal(test_count_entries(out), 1); /* only the lock file: nothing written */
+}
+
+static void test_stale_temporaries_are_removed(void **state)
+{
+    (void)state;
+    char out[TEST_PATH_MAX];
+    char sub[TEST_PATH_MAX];
+    join(out, sizeof out, test_scratch_dir, "stale");
+    join(sub, sizeof sub, out, "dry_on");
+    assert_int_equal(mkdir(out, 0777), 0);
+    assert_int_equal(mkdir(sub, 0777), 0);
+    assert_int_equal(test_write_file(sub, ".trace.csv.tmpAbC123", "half a trace", NULL, 0), 0);
+    assert_int_equal(test_write_file(out, ".campaign.csv.tmpQwErTy", "half", NULL, 0), 0);
+    assert_int_equal(test_write_file(out, "notes.txt", "keep me", NULL, 0), 0);
+    char *err = NULL;
+    const char *extra[] = {"-j", "2", NULL};
+    assert_int_equal(campaign(out, NULL, extra, &err), 0);
+    assert_non_null(err);
+    assert_non_null(strstr(err, "removed 2 stale temporary files"));
+    free(err);
+    assert_int_equal(count_temporaries(out), 0);
+    char p[TEST_PATH_MAX];
+    join(p, sizeof p, out, "notes.txt");
+    assert_true(test_exists(p));
+    join(p, sizeof p, out, "campaign.csv");
+    char ref_csv[TEST_PATH_MAX];
+    join(ref_csv, sizeof ref_csv, g_ref, "campaign.csv");
+    assert_same_file(p, ref_csv);
+}
+
+static void test_resume_skips_complete_runs(void **state)
+{
+    (void)state;
+    char out[TEST_PATH_MAX];
+    char table[TEST_PATH_MAX];
+    join(out, sizeof out, test_scratch_dir, "resume");
+    join(table, sizeof table, test_scratch_dir, "resume.txt");
+    assert_int_equal(campaign(out, NULL, NULL, NULL), 0);
+    ino_t before[N_SCEN];
+    const char *traces[N_SCEN] = {"dry_off/trace.csv", "dry_on/trace.csv", "wet_off/trace.csv",
+                                  "wet_on/trace.csv"};
+    for (size_t i = 0; i < N_SCEN; i++) {
+        before[i] = inode_of(out, traces[i]);
+        assert_true(before[i] != 0);
+    }
+    /* A renamed-into-place trace has a new inode: equal inodes = skipped. */
+    const char *resume[] = {"--resume", NULL};
+    assert_int_equal(campaign(out, table, resume, NULL), 0);
+    for (size_t i = 0; i < N_SCEN; i++) {
+        assert_true(inode_of(out, traces[i]) == before[i]);
+    }
+    assert_same_file(table, g_ref_table);
+    assert_same_tree(out, g_ref);
+
+    /* A lost output and a campaign without --resume rerun. */
+    char p[TEST_PATH_MAX];
+    join(p, sizeof p, out, "wet_on/trace.csv");
+    assert_int_equal(unlink(p), 0);
+    assert_int_equal(campaign(out, table, resume, NULL), 0);
+    assert_true(inode_of(out, traces[0]) == before[0]);
+    assert_true(inode_of(out, traces[3]) != 0);
+    assert_same_tree(out, g_ref);
+    assert_int_equal(campaign(out, NULL, NULL, NULL), 0);
+    assert_true(inode_of(out, traces[0]) != before[0]);
+}
+
+static void test_resume_reruns_a_changed_scenario(void **state)
+{
+    (void)state;
+    char sdir[TEST_PATH_MAX];
+    char out[TEST_PATH_MAX];
+    join(sdir, sizeof sdir, test_scratch_dir, "changing");
+    join(out, sizeof out, test_scratch_dir, "changing_out");
+    assert_int_equal(mkdir(sdir, 0777), 0);
+    const char *ini = "[scenario]\nabs_unit = off\n[runway]\nmu_max = 0.6\n";
+    assert_int_equal(test_write_file(sdir, "a_off.ini", ini, NULL, 0), 0);
+    assert_int_equal(test_write_file(sdir, "b_off.ini", ini, NULL, 0), 0);
+    const char *args[] = {"campaign", sdir, "--out", out, "--resume", NULL};
+    assert_int_equal(test_run_cli(args, NULL, NULL), 0); /* no manifest yet: runs all */
+    ino_t a = inode_of(out, "a_off/trace.csv");
+    ino_t b = inode_of(out, "b_off/trace.csv");
+    /* Same result, other bytes: the hash, not the outcome, decides. */
+    assert_int_equal(test_write_file(sdir, "b_off.ini", "; edited\n[scenario]\nabs_unit = off\n"
+                                                        "[runway]\nmu_max = 0.6\n", NULL, 0), 0);
+    assert_int_equal(test_run_cli(args, NULL, NULL), 0);
+    assert_true(inode_of(out, "a_off/trace.csv") == a);
+    assert_true(inode_of(out, "b_off/trace.csv") != b);
+}
+
+/* Start the binary with args; stdout and stderr to files. */
+static pid_t spawn_cli(const char *const *args, const char *out_path, const char *err_path)
+{
+    pid_t pid = fork();
+    if (pid == 0) {
+        int o = open(out_path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        int e = open(err_path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        if (o < 0 || e < 0 || dup2(o, 1) < 0 || dup2(e, 2) < 0) {
+            _exit(126);
+        }
+        const char *bin = test_cli_binary();
+        char *argv[32];
+        size_t n = 0;
+        argv[n++] = (char *)bin;
+        for (size_t i = 0; args[i] != NULL && n < 31; i++) {
+            argv[n++] = (char *)args[i];
+        }
+        argv[n] = NULL;
+        execv(bin, argv);
+        _exit(127);
+    }
+    return pid;
+}
+
+static void test_sigint_leaves_only_complete_runs(void **state)
+{
+    (void)state;
+    char out[TEST_PATH_MAX];
+    char so[TEST_PATH_MAX];
+    char se[TEST_PATH_MAX];
+    char mpath[TEST_PATH_MAX];
+    join(out, sizeof out, test_scratch_dir, "interrupted");
+    join(so, sizeof so, test_scratch_dir, "int_out.txt");
+    join(se, sizeof se, test_scratch_dir, "int_err.txt");
+    join(mpath, sizeof mpath, out, "manifest.tsv");
+    /* The short dry run first, then the long snowy ones: most are still
+     * to come when the first one completes. */
+    const char *args[] = {"campaign", "scenarios/dry_on.ini", "scenarios/snow_off.ini",
+                          "scenarios/snow_on.ini", "scenarios/snow_ideal.ini",
+                          "scenarios/wetspeed_off.ini", "scenarios/wetspeed_on.ini",
+                          "--out", out, "-j", "1", NULL};
+    pid_t pid = spawn_cli(args, so, se);
+    assert_true(pid > 0);
+    /* -j 1 runs them in order: once snow_off's trace temporary exists,
+     * dry_on is complete and snow_off is half-way (about 50 ms a run). */
+    char running[TEST_PATH_MAX];
+    join(running, sizeof running, out, "snow_off");
+    for (int tries = 0; tries < 20000 && count_temporaries(running) == 0; tries++) { /* 20 s */
+        struct timespec ms = {0, 1000000L};
+        (void)nanosleep(&ms, NULL);
+    }
+    assert_int_equal(kill(pid, SIGINT), 0);
+    int wstatus = 0;
+    assert_int_equal(waitpid(pid, &wstatus, 0), pid);
+    assert_true(WIFEXITED(wstatus));
+    assert_int_equal(WEXITSTATUS(wstatus), 130);
+    char *err = test_read_file(se);
+    assert_non_null(err);
+    assert_non_null(strstr(err, "campaign stopped by SIGINT"));
+    free(err);
+
+    char *m = test_read_file(mpath);
+    assert_non_null(m);
+    int ok_rows = count_rows(m, "\tok\t");
+    int other = count_rows(m, "\tfailed\t");
+    int interrupted = count_rows(m, "\tinterrupted\t-\n");
+    free(m);
+    assert_true(ok_rows >= 1 && ok_rows < 6);
+    assert_int_equal(other, 0);
+    assert_true(interrupted <= 1); /* -j 1: at most the one running */
+    assert_int_equal(count_temporaries(out), 0);
+    if (interrupted == 1) { /* snow_off was killed (not just finished): no folder left */
+        assert_false(test_exists(running));
+    }
+    /* Folders are the complete runs; no campaign.csv; manifest, lock. */
+    assert_int_equal(test_count_entries(out), ok_rows + 2);
+    char p[TEST_PATH_MAX];
+    join(p, sizeof p, out, "campaign.csv");
+    assert_false(test_exists(p));
+    char *table = test_read_file(so);
+    assert_non_null(table);
+    assert_string_equal(table, ""); /* no table for a stopped campaign */
+    free(table);
+
+    /* --resume finishes it; the result is that of an uninterrupted run. */
+    char ref[TEST_PATH_MAX];
+    char ref_table[TEST_PATH_MAX];
+    join(ref, sizeof ref, test_scratch_dir, "uninterrupted");
+    join(ref_table, sizeof ref_table, test_scratch_dir, "unint.txt");
+    const char *resume[] = {"campaign", "scenarios/dry_on.ini", "scenarios/snow_off.ini",
+                            "scenarios/snow_on.ini", "scenarios/snow_ideal.ini",
+                            "scenarios/wetspeed_off.ini", "scenarios/wetspeed_on.ini",
+                            "--out", out, "--resume", NULL};
+    assert_int_equal(test_run_cli(resume, so, NULL), 0);
+    const char *full[] = {"campaign", "scenarios/dry_on.ini", "scenarios/snow_off.ini",
+                          "scenarios/snow_on.ini", "scenarios/snow_ideal.ini",
+                          "scenarios/wetspeed_off.ini", "scenarios/wetspeed_on.ini",
+                          "--out", ref, NULL};
+    assert_int_equal(test_run_cli(full, ref_table, NULL), 0);
+    assert_same_file(so, ref_table);
+    assert_same_tree(out, ref);
+}
+
+static void expect_cli(const char *const *args, int status, const char *want)
+{
+    char *err = NULL;
+    int rc = test_run_cli(args, NULL, &err);
+    if (rc != status || (want != NULL && (err == NULL || strstr(err, want) == NULL))) {
+        fail_msg("status %d (want %d), stderr: %s (want '%s')", rc, status,
+                 err != NULL ? err : "(none)", want != NULL ? want : "");
+    }
+    free(err);
+}
+
+static void test_options_and_progress(void **state)
+{
+    (void)state;
+    const char *j0[] = {"campaign", "-j", "0", "scenarios/dry_on.ini", NULL};
+    expect_cli(j0, 2, "-j: value '0': not a whole number in [1, 256]");
+    const char *jx[] = {"campaign", "--jobs=2x", "scenarios/dry_on.ini", NULL};
+    expect_cli(jx, 2, "-j: value '2x'");
+    const char *jend[] = {"campaign", "scenarios/dry_on.ini", "-j", NULL};
+    expect_cli(jend, 2, "-j needs a number of jobs");
+    const char *resume[] = {"campaign", "--resume", "scenarios/dry_on.ini", NULL};
+    expect_cli(resume, 2, "--resume needs --out DIR");
+
+    /* stderr is not a terminal here: no progress unless forced. */
+    char *err = NULL;
+    const char *plain[] = {"campaign", "--jobs", "2", "scenarios/dry_on.ini",
+                           "scenarios/dry_off.ini", NULL};
+    assert_int_equal(test_run_cli(plain, NULL, &err), 0);
+    assert_non_null(err);
+    assert_string_equal(err, "");
+    free(err);
+    const char *forced[] = {"campaign", "--progress", "scenarios/dry_on.ini",
+                            "scenarios/dry_off.ini", NULL};
+    assert_int_equal(test_run_cli(forced, NULL, &err), 0);
+    assert_non_null(err);
+    assert_non_null(strstr(err, "campaign: 1/2 done, 0 failed, "));
+    assert_non_null(strstr(err, "campaign: 2/2 done, 0 failed, "));
+    assert_non_null(strstr(err, " runs/s, ETA "));
+    free(err);
+    const char *quiet[] = {"campaign", "--progress", "--quiet", "scenarios/dry_on.ini", NULL};
+    assert_int_equal(test_run_cli(quiet, NULL, &err), 0);
+    assert_non_null(err);
+    assert_string_equal(err, "");
+    free(err);
+}
+
+static void test_resume_with_malformed_manifest_exits_2(void **state)
+{
+    (void)state;
+    char out[TEST_PATH_MAX];
+    join(out, sizeof out, test_scratch_dir, "badmanifest");
+    assert_int_equal(mkdir(out, 0777), 0);
+    assert_int_equal(test_write_file(out, "manifest.tsv",
+                                     "# skidproof campaign manifest 1\n"
+                                     "scenario\tinput_sha256\tstatus\tfiles\n"
+                                     "dry_on\tnothex\tok\t-\n",
+                                     NULL, 0), 0);
+    char want[TEST_PATH_MAX + 64];
+    (void)snprintf(want, sizeof want, "%s/manifest.tsv:3: input_sha256: not 64", out);
+    const char *args[] = {"campaign", "scenarios/dry_on.ini", "--out", out, "--resume", NULL};
+    expect_cli(args, 2, want);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_parallel_equals_serial_byte_for_byte),
+        cmocka_unit_test(test_failed_run_same_status_in_parallel),
+        cmocka_unit_test(test_locked_directory_exits_3),
+        cmocka_unit_test(test_stale_temporaries_are_removed),
+        cmocka_unit_test(test_resume_skips_complete_runs),
+        cmocka_unit_test(test_resume_reruns_a_changed_scenario),
+        cmocka_unit_test(test_sigint_leaves_only_complete_runs),
+        cmocka_unit_test(test_options_and_progress),
+        cmocka_unit_test(test_resume_with_malformed_manifest_exits_2),
+    };
+    return cmocka_run_group_tests(tests, setup, test_scratch_teardown);
+}
