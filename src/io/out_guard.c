@@ -65,8 +65,8 @@ int out_sweep_temporaries(const char *dir, size_t *removed, size_t *left, char *
     *left = 0;
     DIR *d = opendir(dir);
     if (d == NULL) {
-        if (errno == ENOENT) {
-            return 0;
+        if (errno == ENOENT || errno == ENOTDIR) {
+            return 0; /* no folder (or a file in its place): nothing to sweep */
         }
         (void)snprintf(err, err_len, "%s: cannot open: %s", dir, strerror(errno));
         return -1;

@@ -33,9 +33,10 @@ void out_dir_unlock(int fd);
 int out_is_temporary(const char *name);
 
 /* Remove the out_set temporaries directly in dir (regular files only; a
- * missing dir has none). Adds the number removed to *removed and sets
- * *left to the number of other entries, so that the caller can drop a
- * folder a killed run had only just created. 0 ok, -1 with a message. */
+ * missing dir, or a file in its place, has none). Adds the number removed
+ * to *removed and sets *left to the number of other entries, so that the
+ * caller can drop a folder a killed run had only just created. 0 ok, -1
+ * with a message. */
 int out_sweep_temporaries(const char *dir, size_t *removed, size_t *left, char *err,
                           size_t err_len);
 
