@@ -17,6 +17,7 @@
 #include <cmocka.h>
 
 #include "campaign_manifest.h"
+#include "out_file.h"
 #include "out_guard.h"
 #include "sha256.h"
 #include "summary_json.h"
@@ -93,7 +94,7 @@ static void test_manifest_round_trip(void **state)
     assert_int_equal(mkdir(dir, 0777), 0);
     join(path, sizeof path, dir, MANIFEST_NAME);
     assert_int_equal(manifest_read(path, &back, err, sizeof err), 1); /* none yet */
-    const char *names[3] = {"dry_on", "odd\tname\\with\nescapes", "wet_off"};
+    const char *names[3] = {"dry_on", "odd\tname\\with\nescapes\r", "wet_off"};
     const manifest_status_t st[3] = {MANIFEST_OK, MANIFEST_FAILED, MANIFEST_INTERRUPTED};
     m.count = 3;
     for (size_t i = 0; i < 3; i++) {
@@ -118,7 +119,7 @@ static void test_manifest_round_trip(void **state)
     assert_null(manifest_find(&back, "wet_on"));
     char *text = test_read_file(path);
     assert_non_null(text);
-    assert_non_null(strstr(text, "\nodd\\tname\\\\with\\nescapes\t"));
+    assert_non_null(strstr(text, "\nodd\\tname\\\\with\\nescapes\\r\t"));
     assert_non_null(strstr(text, "\tinterrupted\t-\n"));
     free(text);
 }
@@ -157,6 +158,79 @@ static void test_manifest_bad_input_names_line_and_column(void **state)
     expect_bad_manifest("m9.tsv", HDR "a\t" H64 "\tok\t-", ":3: (line): missing end of line");
     expect_bad_manifest("m10.tsv", HDR "\t" H64 "\tok\t-\n", ":3: scenario: empty name");
     expect_bad_manifest("m11.tsv", HDR "a\t" H64 "\tok\t-\tx\n", ":3: (row): expected 4");
+    expect_bad_manifest("m12.tsv", "# skidproof campaign manifest 1\nname\thash\n",
+                        ":2: (header): columns are not scenario, input_sha256, status, files");
+    expect_bad_manifest("m13.tsv", HDR "a\t" H64 "\tok\ttrace.csv,\n", ":3: files: not '-'");
+    expect_bad_manifest("m16.tsv", HDR "a\t" H64 "\tok\t\n", ":3: files: not '-'");
+    expect_bad_manifest("m17.tsv", HDR "a\t" H64 "\tok\t,trace.csv\n", ":3: files: not '-'");
+    expect_bad_manifest("m18.tsv", HDR "a\t" H64 "\tok\ttrace.csv,,summary.json\n",
+                        ":3: files: not '-'");
+    expect_bad_manifest("m19.tsv", HDR "a\t0123456789ABCDEF0123456789abcdef0123456789abcdef0123456789abcdef\tok\t-\n",
+                        ":3: input_sha256: not 64 lower-case hex digits");
+    char files[200];
+    memset(files, 'f', sizeof files - 1);
+    files[sizeof files - 1] = '\0';
+    char body[512];
+    (void)snprintf(body, sizeof body, HDR "a\t" H64 "\tok\t%s\n", files);
+    expect_bad_manifest("m20.tsv", body, ":3: files: not '-'");
+    char longline[1100];
+    memset(longline, 'x', sizeof longline - 2);
+    longline[sizeof longline - 2] = '\n';
+    longline[sizeof longline - 1] = '\0';
+    char *big = malloc(strlen(HDR) + sizeof longline);
+    assert_non_null(big);
+    (void)sprintf(big, "%s%s", HDR, longline);
+    expect_bad_manifest("m21.tsv", big, ":3: (line): line too long");
+    free(big);
+    /* One row more than a campaign can have. */
+    size_t cap = strlen(HDR) + (SCENARIO_LIST_MAX + 1) * 96;
+    big = malloc(cap);
+    assert_non_null(big);
+    size_t used = (size_t)snprintf(big, cap, "%s", HDR);
+    for (int i = 0; i <= SCENARIO_LIST_MAX; i++) {
+        used += (size_t)snprintf(big + used, cap - used, "s%d\t" H64 "\tok\t-\n", i);
+    }
+    expect_bad_manifest("m22.tsv", big, ": (row): too many rows");
+    free(big);
+    expect_bad_manifest("m14.tsv",
+                        HDR "a_name_of_sixty_four_characters_is_one_too_long_for_a_scenario_x\t" H64
+                            "\tok\t-\n",
+                        ":3: scenario: name too long");
+    static manifest_t m;
+    char err[512];
+    char path[TEST_PATH_MAX];
+    assert_int_equal(test_write_file(test_scratch_dir, "m15.tsv", HDR "cr\\r\t" H64 "\tok\t-\n",
+                                     path, sizeof path), 0);
+    assert_int_equal(manifest_read(test_scratch_dir, &m, err, sizeof err), -1); /* a directory */
+    assert_non_null(strstr(err, test_scratch_dir));
+    char under_file[TEST_PATH_MAX];
+    join(under_file, sizeof under_file, test_scratch_dir, "m15.tsv/x");
+    assert_int_equal(manifest_read(under_file, &m, err, sizeof err), -1);
+    assert_non_null(strstr(err, "cannot open: Not a directory"));
+    assert_int_equal(manifest_read(path, &m, err, sizeof err), 0);
+    assert_string_equal(m.rows[0].name, "cr\r");
+}
+
+static int fail_manifest(const char *final_path)
+{
+    return strstr(final_path, MANIFEST_NAME) != NULL;
+}
+
+static void test_manifest_write_error_is_reported(void **state)
+{
+    (void)state;
+    static manifest_t m;
+    char err[512] = "";
+    m.count = 0;
+    out_file_fault_hook = fail_manifest;
+    int rc = manifest_write(test_scratch_dir, &m, err, sizeof err);
+    out_file_fault_hook = NULL;
+    assert_int_equal(rc, -1);
+    assert_non_null(strstr(err, "manifest.tsv: write error"));
+    char missing[TEST_PATH_MAX];
+    join(missing, sizeof missing, test_scratch_dir, "no/such/dir");
+    assert_int_equal(manifest_write(missing, &m, err, sizeof err), -1);
+    assert_non_null(strstr(err, "cannot create"));
 }
 
 static void test_summary_reads_back_exactly(void **state)
@@ -233,6 +307,34 @@ static void test_summary_bad_input_names_line_and_key(void **state)
     expect_bad_summary("s6.json", "{\n  \"stopped\": true,\n  \"stopped\": true\n}\n",
                        "s6.json:3: stopped: duplicate key");
     expect_bad_summary("s7.json", "{\n  oops\n}\n", "s7.json:2: (line): not a \"key\": value");
+    expect_bad_summary("s9.json", "{\n  \"violations\": SR-05\n}\n",
+                       "s9.json:2: violations: not a list: 'SR-05'");
+    expect_bad_summary("s10.json", "{\n  \"stopped\" true\n}\n",
+                       "s10.json:2: (line): not a \"key\": value member");
+    expect_bad_summary("s11.json", "{\n  \"a\": {\n    \"b\": {\n",
+                       "s11.json:3: b: nested too deep");
+    char longline[1200];
+    memset(longline, ' ', sizeof longline);
+    memcpy(longline, "{\n", 2);
+    memcpy(longline + sizeof longline - 3, "1\n", 3);
+    expect_bad_summary("s12.json", longline, "s12.json:2: (line): longer than");
+    expect_bad_summary("s13.json", "{\n  \"stop_time_s\": 1e999\n}\n", "s13.json:2: stop_time_s");
+    expect_bad_summary("s14.json", "{\n  \"violations\": [\n}\n", "s14.json:2: violations: not a");
+    expect_bad_summary("s15.json", "{\n  \"violations\": \"SR-05\"]\n}\n", "s15.json:2: violations");
+    expect_bad_summary("s16.json", "{\n  \"violations\": [\"\"]\n}\n", "s16.json:2: violations");
+    expect_bad_summary("s17.json", "{\n  \"violations\": [\"SR-05]\n}\n", "s17.json:2: violations");
+    expect_bad_summary("s18.json",
+                       "{\n  \"violations\": [\"SR-05-and-a-name-much-longer-than-any-ID-of-"
+                       "the-monitors-is-at-least-sixty-four\"]\n}\n", "s18.json:2: violations: not a list of");
+    expect_bad_summary("s19.json", "{\n  \"stopped\"\n}\n", "s19.json:2: (line)");
+    expect_bad_summary("s20.json",
+                       "{\n  \"a_key_longer_than_sixty_four_characters_is_not_one_the_writer_"
+                       "ever_writes\": 1\n}\n", "s20.json:2: (line)");
+    expect_bad_summary("s21.json", "{\n  \"stopped\": \n}\n", "s21.json:2: stopped: not true");
+    expect_bad_summary("s22.json", "{\n{\n", "s22.json:2: (line)");
+    expect_bad_summary("s23.json", "}\n", "s23.json:1: (line)");
+    expect_bad_summary("s24.json", "\"stopped\": true\n", "s24.json:1: (line)");
+    expect_bad_summary("s25.json", "{\n  \"stopped\": false\n}", "s25.json: missing key 'abs_unit'");
     expect_bad_summary("s8.json", "{\n  \"violations\": [\"SR-05\" \"SR-06\"]\n}\n",
                        "s8.json:2: violations: not a list of requirement IDs");
     sim_summary_t s;
@@ -274,6 +376,9 @@ static void test_sweep_removes_only_temporaries(void **state)
     assert_int_equal(removed, 2);
     assert_int_equal(left, 2);
     assert_int_equal(test_count_entries(dir), 2);
+    join(sub, sizeof sub, dir, "trace.csv"); /* a file: nothing to sweep */
+    assert_int_equal(out_sweep_temporaries(sub, &removed, &left, err, sizeof err), 0);
+    assert_int_equal(removed, 2);
     join(sub, sizeof sub, dir, "missing");
     assert_int_equal(out_sweep_temporaries(sub, &removed, &left, err, sizeof err), 0);
     assert_int_equal(removed, 2);
@@ -310,6 +415,7 @@ int main(void)
         cmocka_unit_test(test_sha256_of_a_file),
         cmocka_unit_test(test_manifest_round_trip),
         cmocka_unit_test(test_manifest_bad_input_names_line_and_column),
+        cmocka_unit_test(test_manifest_write_error_is_reported),
         cmocka_unit_test(test_summary_reads_back_exactly),
         cmocka_unit_test(test_summary_bad_input_names_line_and_key),
         cmocka_unit_test(test_temporary_names),

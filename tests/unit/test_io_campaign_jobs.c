@@ -12,9 +12,16 @@
  *  - SIGINT after the first run leaves a manifest listing only complete
  *    runs, no temporaries and no campaign.csv, and exits 130; --resume
  *    then completes the campaign with the bytes of an uninterrupted one;
- *  - bad options and a malformed manifest are refused.
+ *  - a worker that dies costs only its run (SIM-FAIL, status 1);
+ *  - the progress line is drawn in place when stderr is a terminal;
+ *  - bad options, a malformed manifest and an unremovable old
+ *    campaign.csv are refused.
  */
+/* posix_openpt, grantpt, unlockpt, ptsname (the tty progress test). */
+#define _XOPEN_SOURCE 700
+
 #include <dirent.h>
+#include <errno.h>
 #include <fcntl.h>
 #include <setjmp.h>
 #include <signal.h>
@@ -23,6 +30,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -31,6 +39,7 @@
 #include <cmocka.h>
 
 #include "out_guard.h"
+#include "sha256.h"
 #include "test_files.h"
 
 /* Short landings of the default campaign, in sorted order. */
@@ -292,7 +301,12 @@ static void test_resume_skips_complete_runs(void **state)
     char p[TEST_PATH_MAX];
     join(p, sizeof p, out, "wet_on/trace.csv");
     assert_int_equal(unlink(p), 0);
-    assert_int_equal(campaign(out, table, resume, NULL), 0);
+    const char *resume_progress[] = {"--resume", "--progress", NULL};
+    char *err = NULL;
+    assert_int_equal(campaign(out, table, resume_progress, &err), 0);
+    assert_non_null(err);
+    assert_non_null(strstr(err, "campaign: 1/1 done (3 skipped), 0 failed, "));
+    free(err);
     assert_true(inode_of(out, traces[0]) == before[0]);
     assert_true(inode_of(out, traces[3]) != 0);
     assert_same_tree(out, g_ref);
@@ -446,6 +460,8 @@ static void test_options_and_progress(void **state)
     expect_cli(jx, 2, "-j: value '2x'");
     const char *jend[] = {"campaign", "scenarios/dry_on.ini", "-j", NULL};
     expect_cli(jend, 2, "-j needs a number of jobs");
+    const char *j257[] = {"campaign", "-j257", "scenarios/dry_on.ini", NULL};
+    expect_cli(j257, 2, "-j: value '257'");
     const char *resume[] = {"campaign", "--resume", "scenarios/dry_on.ini", NULL};
     expect_cli(resume, 2, "--resume needs --out DIR");
 
@@ -470,6 +486,11 @@ static void test_options_and_progress(void **state)
     assert_non_null(err);
     assert_string_equal(err, "");
     free(err);
+    const char *quiet_first[] = {"campaign", "--quiet", "--progress", "scenarios/dry_on.ini", NULL};
+    assert_int_equal(test_run_cli(quiet_first, NULL, &err), 0);
+    assert_non_null(err);
+    assert_string_equal(err, ""); /* --quiet wins */
+    free(err);
 }
 
 static void test_resume_with_malformed_manifest_exits_2(void **state)
@@ -489,6 +510,322 @@ static void test_resume_with_malformed_manifest_exits_2(void **state)
     expect_cli(args, 2, want);
 }
 
+
+/* The pid of a child of parent, 0 if none (Linux /proc). */
+static pid_t child_of(pid_t parent)
+{
+    DIR *d = opendir("/proc");
+    if (d == NULL) {
+        return 0;
+    }
+    pid_t found = 0;
+    const struct dirent *e;
+    while (found == 0 && (e = readdir(d)) != NULL) {
+        char path[300];
+        (void)snprintf(path, sizeof path, "/proc/%s/stat", e->d_name);
+        char *stat_text = e->d_name[0] >= '1' && e->d_name[0] <= '9' ? test_read_file(path) : NULL;
+        /* pid (comm) state ppid ...: comm may hold spaces, so after the last ')'. */
+        const char *close = stat_text != NULL ? strrchr(stat_text, ')') : NULL;
+        char state = 0;
+        int ppid = 0;
+        if (close != NULL && sscanf(close + 1, " %c %d", &state, &ppid) == 2 && ppid == parent) {
+            found = (pid_t)atoi(e->d_name);
+        }
+        free(stat_text);
+    }
+    (void)closedir(d);
+    return found;
+}
+
+static void wait_for_temporary(const char *dir)
+{
+    for (int tries = 0; tries < 20000 && count_temporaries(dir) == 0; tries++) { /* 20 s */
+        struct timespec ms = {0, 1000000L};
+        (void)nanosleep(&ms, NULL);
+    }
+}
+
+static void test_dead_worker_costs_only_its_run(void **state)
+{
+    (void)state;
+    char out[TEST_PATH_MAX];
+    char so[TEST_PATH_MAX];
+    char se[TEST_PATH_MAX];
+    char running[TEST_PATH_MAX];
+    join(out, sizeof out, test_scratch_dir, "crash");
+    join(so, sizeof so, test_scratch_dir, "crash_out.txt");
+    join(se, sizeof se, test_scratch_dir, "crash_err.txt");
+    join(running, sizeof running, out, "snow_off");
+    const char *args[] = {"campaign", "scenarios/dry_on.ini", "scenarios/snow_off.ini",
+                          "scenarios/wet_on.ini", "--out", out, "-j", "1", NULL};
+    pid_t pid = spawn_cli(args, so, se);
+    assert_true(pid > 0);
+    wait_for_temporary(running);
+    pid_t worker = child_of(pid);
+    if (worker <= 0) {
+        (void)kill(pid, SIGKILL);
+        (void)waitpid(pid, NULL, 0);
+        skip(); /* no /proc to find the worker with */
+    }
+    assert_int_equal(kill(worker, SIGKILL), 0);
+    int wstatus = 0;
+    assert_int_equal(waitpid(pid, &wstatus, 0), pid);
+    assert_true(WIFEXITED(wstatus));
+    int status = WEXITSTATUS(wstatus);
+    char *table = test_read_file(so);
+    char *err = test_read_file(se);
+    char p[TEST_PATH_MAX];
+    join(p, sizeof p, out, "manifest.tsv");
+    char *m = test_read_file(p);
+    assert_non_null(table);
+    assert_non_null(err);
+    assert_non_null(m);
+    /* Unless snow_off finished between the check and the kill. */
+    if (status != 0) {
+        assert_int_equal(status, 1);
+        assert_non_null(strstr(err, "ended without a result (wait status 0x9)"));
+        assert_non_null(strstr(table, "SIM-FAIL"));
+        assert_non_null(strstr(m, "\nsnow_off\t"));
+        assert_int_equal(count_rows(m, "\tfailed\t-\n"), 1);
+        assert_int_equal(count_rows(m, "\tok\t"), 2);
+        assert_false(test_exists(running));
+    }
+    assert_int_equal(count_temporaries(out), 0);
+    join(p, sizeof p, out, "campaign.csv");
+    assert_true(test_exists(p));
+    free(table);
+    free(err);
+    free(m);
+}
+
+static void test_progress_on_a_terminal(void **state)
+{
+    (void)state;
+    int master = posix_openpt(O_RDWR | O_NOCTTY);
+    if (master < 0 || grantpt(master) != 0 || unlockpt(master) != 0 || ptsname(master) == NULL) {
+        skip(); /* no pseudo-terminals here */
+    }
+    char slave_name[256];
+    (void)snprintf(slave_name, sizeof slave_name, "%s", ptsname(master));
+    pid_t pid = fork();
+    if (pid == 0) {
+        int tty = open(slave_name, O_RDWR | O_NOCTTY);
+        int devnull = open("/dev/null", O_WRONLY);
+        if (tty < 0 || devnull < 0 || dup2(tty, 2) < 0 || dup2(devnull, 1) < 0) {
+            _exit(126);
+        }
+        const char *bin = test_cli_binary();
+        execl(bin, bin, "campaign", "-j", "2", "scenarios/dry_on.ini", "scenarios/dry_off.ini",
+              "scenarios/snow_off.ini", (char *)NULL);
+        _exit(127);
+    }
+    assert_true(pid > 0);
+    /* Read while it runs: a pseudo-terminal's buffer is small. */
+    char text[8192];
+    size_t len = 0;
+    for (;;) {
+        ssize_t n = read(master, text + len, sizeof text - 1 - len);
+        if (n <= 0) {
+            break; /* EIO once the campaign has closed the terminal */
+        }
+        len += (size_t)n;
+    }
+    text[len] = '\0';
+    (void)close(master);
+    int wstatus = 0;
+    assert_int_equal(waitpid(pid, &wstatus, 0), pid);
+    assert_true(WIFEXITED(wstatus));
+    assert_int_equal(WEXITSTATUS(wstatus), 0);
+    /* Redrawn in place: carriage return, the line, clear to end of line;
+     * one newline at the end. */
+    if (strstr(text, "\rcampaign: 3/3 done, 0 failed, ") == NULL || strstr(text, "\033[K") == NULL
+        || text[len - 1] != '\n' || strchr(text, '\n') != text + len - 1) {
+        fail_msg("terminal got '%s'", text);
+    }
+}
+
+static void test_unremovable_old_csv_exits_3(void **state)
+{
+    (void)state;
+    char out[TEST_PATH_MAX];
+    char csv[TEST_PATH_MAX];
+    join(out, sizeof out, test_scratch_dir, "csvdir");
+    join(csv, sizeof csv, out, "campaign.csv");
+    assert_int_equal(mkdir(out, 0777), 0);
+    assert_int_equal(mkdir(csv, 0777), 0);
+    const char *args[] = {"campaign", "scenarios/dry_on.ini", "--out", out, NULL};
+    expect_cli(args, 3, "campaign.csv: cannot remove");
+}
+
+static void test_resume_distrusts_odd_rows_and_files(void **state)
+{
+    (void)state;
+    char out[TEST_PATH_MAX];
+    char p[TEST_PATH_MAX];
+    char hash[SHA256_HEX_LEN];
+    char err[512];
+    join(out, sizeof out, test_scratch_dir, "distrust");
+    const char *args[] = {"campaign", "scenarios/dry_on.ini", "scenarios/dry_off.ini",
+                          "scenarios/wet_on.ini", "--out", out, NULL};
+    assert_int_equal(test_run_cli(args, NULL, NULL), 0);
+    ino_t dry_on = inode_of(out, "dry_on/trace.csv");
+    ino_t dry_off = inode_of(out, "dry_off/trace.csv");
+    ino_t wet_on = inode_of(out, "wet_on/trace.csv");
+    /* dry_on: ok but no files listed; dry_off: its summary.json is
+     * garbage; wet_on: its summary.json is gone. All three rerun. */
+    assert_int_equal(sha256_file_hex("scenarios/dry_on.ini", hash, err, sizeof err), 0);
+    char manifest[512];
+    (void)snprintf(manifest, sizeof manifest,
+                   "# skidproof campaign manifest 1\nscenario\tinput_sha256\tstatus\tfiles\n"
+                   "dry_on\t%s\tok\t-\n", hash);
+    char keep[TEST_PATH_MAX];
+    join(keep, sizeof keep, out, "manifest.tsv");
+    char *old = test_read_file(keep);
+    assert_non_null(old);
+    const char *rows = strstr(old, "\ndry_off\t");
+    assert_non_null(rows);
+    char *text = malloc(strlen(manifest) + strlen(rows) + 1);
+    assert_non_null(text);
+    (void)sprintf(text, "%s%s", manifest, rows + 1);
+    free(old);
+    assert_int_equal(test_write_file(out, "manifest.tsv", text, NULL, 0), 0);
+    free(text);
+    join(p, sizeof p, out, "dry_off");
+    assert_int_equal(test_write_file(p, "summary.json", "{\n  oops\n}\n", NULL, 0), 0);
+    join(p, sizeof p, out, "wet_on/summary.json");
+    assert_int_equal(unlink(p), 0);
+    const char *resume[] = {"campaign", "scenarios/dry_on.ini", "scenarios/dry_off.ini",
+                            "scenarios/wet_on.ini", "--out", out, "--resume", NULL};
+    assert_int_equal(test_run_cli(resume, NULL, NULL), 0);
+    assert_true(inode_of(out, "dry_on/trace.csv") != dry_on);
+    assert_true(inode_of(out, "dry_off/trace.csv") != dry_off);
+    assert_true(inode_of(out, "wet_on/trace.csv") != wet_on);
+}
+
+static void test_manifest_in_the_way_exits_3(void **state)
+{
+    (void)state;
+    char out[TEST_PATH_MAX];
+    char p[TEST_PATH_MAX];
+    join(out, sizeof out, test_scratch_dir, "manifest_dir");
+    join(p, sizeof p, out, "manifest.tsv");
+    assert_int_equal(mkdir(out, 0777), 0);
+    assert_int_equal(mkdir(p, 0777), 0);
+    const char *args[] = {"campaign", "scenarios/dry_on.ini", "--out", out, NULL};
+    expect_cli(args, 3, "manifest.tsv: cannot replace: is a directory");
+}
+
+/* --out so long that DIR/<scenario> no longer fits a path (4096 bytes)
+ * while DIR's own files (".manifest.tsv.tmpXXXXXX": 23 characters) still
+ * do: that run fails with status 3 and the manifest says so. */
+static void test_too_long_run_path_exits_3(void **state)
+{
+    (void)state;
+    char ini[TEST_PATH_MAX];
+    const char *name = "a_scenario_name_of_forty_characters_long";
+    char text[128];
+    (void)snprintf(text, sizeof text, "[scenario]\nname = %s\nabs_unit = ideal\n", name);
+    assert_int_equal(test_write_file(test_scratch_dir, "long_name.ini", text, ini, sizeof ini), 0);
+    char out[TEST_PATH_MAX];
+    size_t len = (size_t)snprintf(out, sizeof out, "%s", test_scratch_dir);
+    const size_t want = TEST_PATH_MAX - 1 - strlen(name); /* DIR/<name> is one too long */
+    while (len < want) {
+        size_t part = want - len - 1 > 200 ? 200 : want - len - 1;
+        out[len++] = '/';
+        memset(out + len, 'd', part);
+        len += part;
+        out[len] = '\0';
+    }
+    const char *args[] = {"campaign", ini, "--out", out, NULL};
+    assert_int_equal(test_run_cli(args, NULL, NULL), 3);
+    char p[TEST_PATH_MAX];
+    join(p, sizeof p, out, "manifest.tsv");
+    char *m = test_read_file(p);
+    assert_non_null(m);
+    assert_non_null(strstr(m, "\na_scenario_name_of_forty_characters_long\t"));
+    assert_int_equal(count_rows(m, "\tfailed\t-\n"), 1);
+    free(m);
+}
+
+static void test_no_worker_can_start_exits_1(void **state)
+{
+    (void)state;
+    char out[TEST_PATH_MAX];
+    char so[TEST_PATH_MAX];
+    char se[TEST_PATH_MAX];
+    join(out, sizeof out, test_scratch_dir, "nofiles");
+    join(so, sizeof so, test_scratch_dir, "nofiles_out.txt");
+    join(se, sizeof se, test_scratch_dir, "nofiles_err.txt");
+    int o = open(so, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    int e = open(se, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    assert_true(o >= 0 && e >= 0);
+    pid_t pid = fork();
+    if (pid == 0) {
+        /* 0-2, the lock (3) and one more: the worker's pipe needs two. */
+        struct rlimit lim = {5, 5};
+        if (dup2(o, 1) < 0 || dup2(e, 2) < 0 || close(o) != 0 || close(e) != 0
+            || setrlimit(RLIMIT_NOFILE, &lim) != 0) {
+            _exit(126);
+        }
+        const char *bin = test_cli_binary();
+        execl(bin, bin, "campaign", "scenarios/dry_on.ini", "--out", out, (char *)NULL);
+        _exit(127);
+    }
+    (void)close(o);
+    (void)close(e);
+    int wstatus = 0;
+    assert_int_equal(waitpid(pid, &wstatus, 0), pid);
+    assert_true(WIFEXITED(wstatus));
+    char *err = test_read_file(se);
+    char *table = test_read_file(so);
+    assert_non_null(err);
+    assert_non_null(table);
+    if (WEXITSTATUS(wstatus) != 1 || strstr(err, "cannot start a worker") == NULL
+        || strstr(table, "SIM-FAIL") == NULL) {
+        fail_msg("status %d, stderr %s, stdout %s", WEXITSTATUS(wstatus), err, table);
+    }
+    free(err);
+    free(table);
+}
+
+static void test_failure_and_sigterm_without_out(void **state)
+{
+    (void)state;
+    char bad[TEST_PATH_MAX];
+    assert_int_equal(test_write_file(test_scratch_dir, "soft_off.ini",
+                                     "[scenario]\nabs_unit = off\n[touchdown]\nsink_rate_mps = 4\n"
+                                     "[main_strut]\nspring_force_scale_n = 1000\n"
+                                     "damping_quad_ns2pm2 = 0\ndamping_linear_nspm = 0\n",
+                                     bad, sizeof bad), 0);
+    const char *failing[] = {"campaign", bad, "-j", "2", NULL};
+    expect_cli(failing, 1, "simulation failed");
+
+    char so[TEST_PATH_MAX];
+    char se[TEST_PATH_MAX];
+    join(so, sizeof so, test_scratch_dir, "term_out.txt");
+    join(se, sizeof se, test_scratch_dir, "term_err.txt");
+    const char *args[] = {"campaign", "scenarios/snow_off.ini", "scenarios/snow_on.ini",
+                          "scenarios/snow_ideal.ini", "scenarios/wetspeed_off.ini",
+                          "scenarios/wetspeed_on.ini", "scenarios/wetspeed_ideal.ini",
+                          "-j", "1", NULL};
+    pid_t pid = spawn_cli(args, so, se);
+    assert_true(pid > 0);
+    for (int tries = 0; tries < 20000 && child_of(pid) == 0; tries++) {
+        struct timespec ms = {0, 1000000L};
+        (void)nanosleep(&ms, NULL);
+    }
+    assert_int_equal(kill(pid, SIGTERM), 0);
+    int wstatus = 0;
+    assert_int_equal(waitpid(pid, &wstatus, 0), pid);
+    assert_true(WIFEXITED(wstatus));
+    assert_int_equal(WEXITSTATUS(wstatus), 143);
+    char *err = test_read_file(se);
+    assert_non_null(err);
+    assert_non_null(strstr(err, "campaign stopped by SIGTERM: "));
+    assert_null(strstr(err, "manifest"));
+    free(err);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -501,6 +838,14 @@ int main(void)
         cmocka_unit_test(test_sigint_leaves_only_complete_runs),
         cmocka_unit_test(test_options_and_progress),
         cmocka_unit_test(test_resume_with_malformed_manifest_exits_2),
+        cmocka_unit_test(test_dead_worker_costs_only_its_run),
+        cmocka_unit_test(test_progress_on_a_terminal),
+        cmocka_unit_test(test_unremovable_old_csv_exits_3),
+        cmocka_unit_test(test_resume_distrusts_odd_rows_and_files),
+        cmocka_unit_test(test_manifest_in_the_way_exits_3),
+        cmocka_unit_test(test_too_long_run_path_exits_3),
+        cmocka_unit_test(test_no_worker_can_start_exits_1),
+        cmocka_unit_test(test_failure_and_sigterm_without_out),
     };
     return cmocka_run_group_tests(tests, setup, test_scratch_teardown);
 }
