@@ -14,7 +14,7 @@ WARN       := -Wall -Wextra -Werror -Wshadow -Wconversion -Wno-sign-conversion -
 OPT        ?= -O2 -g
 CPPFLAGS   += -D_POSIX_C_SOURCE=200809L $(addprefix -I,$(SRC_DIRS))
 CFLAGS     += $(CSTD) $(WARN) $(OPT)
-LDLIBS     += -linih -lm
+LDLIBS     += -linih -lnettle -lm
 BOOTSTRAP  := tools/bootstrap.sh
 
 SRC_DIRS   := src/controller src/plant src/sim src/io

@@ -32,14 +32,11 @@ static void join(char *buf, size_t len, const char *a, const char *b)
 
 static void hex_of(const char *text, size_t len, char hex[SHA256_HEX_LEN])
 {
-    sha256_t c;
-    uint8_t digest[SHA256_DIGEST_LEN];
-    sha256_init(&c);
-    sha256_update(&c, text, len);
-    sha256_final(&c, digest);
-    sha256_hex(digest, hex);
+    sha256_hex_of(text, len, hex);
 }
 
+/* The NIST examples (FIPS 180-4): the digest is Nettle's, these check that
+ * it is called over the whole input and formatted as expected. */
 static void test_sha256_nist_vectors(void **state)
 {
     (void)state;
@@ -48,24 +45,23 @@ static void test_sha256_nist_vectors(void **state)
     assert_string_equal(hex, "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
     hex_of("abc", 3, hex);
     assert_string_equal(hex, "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
-    /* 56 bytes: the padding needs a second block. */
     const char *two = "abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq";
     hex_of(two, strlen(two), hex);
     assert_string_equal(hex, "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
-    /* A million 'a' fed in uneven pieces: block boundaries inside updates. */
-    sha256_t c;
-    sha256_init(&c);
-    char a[1000];
-    memset(a, 'a', sizeof a);
-    size_t fed = 0;
-    for (size_t piece = 1; fed < 1000000; piece = piece % 997 + 1) {
-        size_t take = piece < 1000000 - fed ? piece : 1000000 - fed;
-        sha256_update(&c, a, take);
-        fed += take;
-    }
-    uint8_t digest[SHA256_DIGEST_LEN];
-    sha256_final(&c, digest);
-    sha256_hex(digest, hex);
+}
+
+/* A file longer than the reader's 4096-byte buffer: a million 'a'. */
+static void test_sha256_of_a_long_file(void **state)
+{
+    (void)state;
+    static char a[1000001];
+    memset(a, 'a', 1000000);
+    a[1000000] = '\0';
+    char path[TEST_PATH_MAX];
+    char hex[SHA256_HEX_LEN];
+    char err[256];
+    assert_int_equal(test_write_file(test_scratch_dir, "million.txt", a, path, sizeof path), 0);
+    assert_int_equal(sha256_file_hex(path, hex, err, sizeof err), 0);
     assert_string_equal(hex, "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
 }
 
@@ -413,6 +409,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_sha256_nist_vectors),
         cmocka_unit_test(test_sha256_of_a_file),
+        cmocka_unit_test(test_sha256_of_a_long_file),
         cmocka_unit_test(test_manifest_round_trip),
         cmocka_unit_test(test_manifest_bad_input_names_line_and_column),
         cmocka_unit_test(test_manifest_write_error_is_reported),
