@@ -56,6 +56,29 @@ static void e_slip_hi(abs_params_t *p) { p->slip_enter_q10 = 513u; }
 static void e_drop(abs_params_t *p) { p->drop_ratio_q10 = 1024u; }
 static void e_rates(abs_params_t *p) { p->apply_rate_kpa_per_s = p->reapply_rate_kpa_per_s - 1u; }
 static void e_hold(abs_params_t *p) { p->hold_ms = 1001u; }
+/* SR-17..SR-19 parameters, one LSB outside and exactly at each bound */
+static void e_stuck_lo(abs_params_t *p) { p->stuck_count_ms = 99u; }
+static void e_stuck_hi(abs_params_t *p) { p->stuck_count_ms = 5001u; }
+static void e_wow_dead_lo(abs_params_t *p) { p->wow_dead_ms = 49u; }
+static void e_wow_dead_hi(abs_params_t *p) { p->wow_dead_ms = 3001u; }
+static void e_press_kpa_lo(abs_params_t *p) { p->press_fault_kpa = 199u; }
+static void e_press_kpa_hi(abs_params_t *p) { p->press_fault_kpa = 10001u; }
+static void e_press_ms_lo(abs_params_t *p) { p->press_fault_ms = 49u; }
+static void e_press_ms_hi(abs_params_t *p) { p->press_fault_ms = 5001u; }
+static void e_fmea_edges_lo(abs_params_t *p)
+{
+    p->stuck_count_ms = 100u;
+    p->wow_dead_ms = 50u;
+    p->press_fault_kpa = 200u;
+    p->press_fault_ms = 50u;
+}
+static void e_fmea_edges_hi(abs_params_t *p)
+{
+    p->stuck_count_ms = 5000u;
+    p->wow_dead_ms = 3000u;
+    p->press_fault_kpa = 10000u;
+    p->press_fault_ms = 5000u;
+}
 static void e_scaling(abs_params_t *p) { p->io.wheel_pulses_per_rev = 4096u; p->io.wheel_radius_mm = 100u; p->io.period_us = 10000u; p->sensor_max_mmps = 250000u; }
 /* the nose scale alone beyond 24 bits (one tooth, large wheel, short window) */
 static void e_scaling_nose(abs_params_t *p)
@@ -171,6 +194,16 @@ static void test_SR_11_invalid_parameters_refused(void **state)
     assert_int_equal(init_with(e_over_hi), ABS_PARAM_LOCK);
     assert_int_equal(init_with(e_wheel_edges_ok), ABS_PARAM_OK);
     assert_int_equal(init_with(e_wheel_edges_ok2), ABS_PARAM_OK);
+    assert_int_equal(init_with(e_stuck_lo), ABS_PARAM_SPEED);
+    assert_int_equal(init_with(e_stuck_hi), ABS_PARAM_SPEED);
+    assert_int_equal(init_with(e_wow_dead_lo), ABS_PARAM_SPEED);
+    assert_int_equal(init_with(e_wow_dead_hi), ABS_PARAM_SPEED);
+    assert_int_equal(init_with(e_press_kpa_lo), ABS_PARAM_PRESSURE);
+    assert_int_equal(init_with(e_press_kpa_hi), ABS_PARAM_PRESSURE);
+    assert_int_equal(init_with(e_press_ms_lo), ABS_PARAM_PRESSURE);
+    assert_int_equal(init_with(e_press_ms_hi), ABS_PARAM_PRESSURE);
+    assert_int_equal(init_with(e_fmea_edges_lo), ABS_PARAM_OK);
+    assert_int_equal(init_with(e_fmea_edges_hi), ABS_PARAM_OK);
 }
 
 /* A drop rate beyond full scale in one period saturates at 4095 counts
