@@ -71,7 +71,7 @@ static int parse_double(const reader_t *r, const char *key, const char *v, doubl
     return 0;
 }
 
-/* ["SR-05", "SYS-06"] -> bit mask of sys_monitor_id. */
+/* A JSON list of requirement IDs (the texts of sys_monitor_id) -> its bit mask. */
 static int parse_violations(const reader_t *r, const char *key, const char *v, uint32_t *out)
 {
     size_t len = strlen(v);
