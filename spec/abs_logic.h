@@ -28,9 +28,11 @@
 
     // SR-04: the spin-up latch (cleared airborne, set once up to speed or timed out)
     logic integer abs_spinup(integer wow, integer spun_up, integer since, integer timeout,
-                             integer wheel, integer ref, integer speed, integer ratio_q10) =
+                             integer wheel, integer ref, integer speed, integer ratio_q10,
+                             integer decel, integer accel) =
       wow == 0 ? 0 :
-      (spun_up != 0 || since >= timeout || (wheel >= speed && wheel * 1024 >= ratio_q10 * ref)
+      (spun_up != 0 || since >= timeout ||
+       (wheel >= speed && wheel * 1024 >= ratio_q10 * ref && decel >= -accel)
          ? 1 : 0);
 
     // reference speed: max(wheel, last - ramp, nose if usable)
@@ -65,12 +67,33 @@
 
     // SR-15: a wheel reading no wheel can produce with the unit in charge:
     // locked (below enter x reference) or faster than over x the turning nose wheel
+    // counted only where it cannot be a wheel stopped on a low-friction section:
+    // the wheel has not read spin-up speed since touchdown (seen 0), or the
+    // reading fell faster than a brake can stop a wheel (drop), or the
+    // reference is below the speed at which a drop-out would show (drop_speed)
     logic integer abs_wheel_implausible(integer wow, integer armed, integer wheel_valid,
                                         integer nose_ok, integer ref, integer wheel, integer nose,
-                                        integer low, integer enter_q10, integer over_q10) =
+                                        integer low, integer enter_q10, integer over_q10,
+                                        integer drop, integer seen, integer drop_speed) =
       wow == 1 && armed == 1 && wheel_valid == 1 && ref >= low &&
-      (wheel * 1024 < enter_q10 * ref ||
+      ((wheel * 1024 < enter_q10 * ref && (drop == 1 || seen == 0 || ref < drop_speed)) ||
        (nose_ok == 1 && nose >= low && wheel * 1024 > over_q10 * nose)) ? 1 : 0;
+
+    // SR-15: a locked reading with the unit in charge (the drop latch's condition)
+    logic integer abs_wheel_reads_locked(integer wow, integer armed, integer wheel_valid,
+                                         integer ref, integer wheel, integer low,
+                                         integer enter_q10) =
+      wow == 1 && armed == 1 && wheel_valid == 1 && ref >= low && wheel * 1024 < enter_q10 * ref
+        ? 1 : 0;
+
+    // SR-15: the locked reading began with a fall faster than dropout (latched while it lasts)
+    logic integer abs_wheel_drop(integer locked, integer last_drop, integer decel, integer dropout) =
+      locked == 1 && (last_drop == 1 || decel >= dropout) ? 1 : 0;
+
+    // SR-15: the wheel has read spin-up speed since touchdown (a valid reading)
+    logic integer abs_wheel_seen(integer wow, integer last_seen, integer wheel_valid, integer wheel,
+                                 integer speed) =
+      wow == 1 && (last_seen == 1 || (wheel_valid == 1 && wheel >= speed)) ? 1 : 0;
 
     // a monitor's saturating period count: one more while its condition holds, else 0
     logic integer abs_count(integer cond, integer count, integer limit) =

@@ -135,7 +135,8 @@
      1 <= (s)->wow_dead_periods <= 20000 && (s)->wow_bad <= (s)->wow_dead_periods &&       \
      (s)->wow_dead <= 1 &&                                                                \
      1 <= (s)->press_fault_periods <= 20000 && (s)->press_bad <= (s)->press_fault_periods && \
-     (s)->press_dead <= 1 && (s)->wheel_same <= (s)->stuck_periods)
+     (s)->press_dead <= 1 && (s)->wheel_same <= (s)->stuck_periods &&                     \
+     (s)->wheel_drop_mmps <= ABS_SPEED_MAX && (s)->wheel_seen <= 1 && (s)->wheel_drop <= 1)
 
 #define abs_state_ok(s)                                                                   \
     ((s)->initialized == 1 && abs_scaling_ok(s) && abs_rates_ok(s) &&                     \

@@ -246,8 +246,11 @@ FUZZ_ORACLE static void check_state(const abs_state_t *s, unsigned step)
         fail("ring head out of range", step);
     }
     if (s->wow > 1u || s->spun_up > 1u || s->decel_flag > 1u || s->slip_flag > 1u ||
-        s->lock_flag > 1u || s->recovering > 1u) {
+        s->lock_flag > 1u || s->recovering > 1u || s->wheel_seen > 1u || s->wheel_drop > 1u) {
         fail("flag not 0/1", step);
+    }
+    if (s->wheel_seen == 1u && s->wow == 0u) {
+        fail("SR-15 wheel seen spun up while airborne", step);
     }
 }
 
@@ -360,9 +363,12 @@ FUZZ_ORACLE static void check_step(oracle_ctx_t *o, const abs_state_t *s, const 
         (o->press_dead == 1u && s->press_dead != 1u)) {
         fail("SR-15/SR-17/SR-19 declared failure not latched", step);
     }
-    if (o->wheel_dead == 0u && s->wheel_dead == 1u && s->wheel_bad != s->wheel_dead_periods &&
+    if (o->wheel_dead == 0u && s->wheel_dead == 1u && wheel_ok && s->wheel_bad != s->wheel_dead_periods &&
         s->wheel_same != s->stuck_periods) {
         fail("SR-15/SR-18 wheel sensor declared failed without its count", step);
+    }
+    if (!wheel_ok && s->wheel_dead != 1u) {
+        fail("SR-10 out-of-range wheel count not latched", step);
     }
     if ((o->wow_dead == 0u && s->wow_dead == 1u && s->wow_bad != s->wow_dead_periods) ||
         (o->press_dead == 0u && s->press_dead == 1u && s->press_bad != s->press_fault_periods)) {

@@ -253,6 +253,21 @@ static uint32_t ramp_per_period(uint32_t decel_mmps2, uint32_t t_us)
     return (decel_mmps2 * t_us + (uint32_t)(US_PER_S / 2u)) / (uint32_t)US_PER_S;
 }
 
+/* SR-15: a sensor that dies at speed v reads a fall of v within one
+ * window of n periods, a deceleration of v / (n x T); below
+ * dropout x n x T a drop-out cannot show as one, mm/s (at most 1600 m/s,
+ * inside the speed range: no saturation). */
+/*@ requires 500000 <= dropout_mmps2 <= 5000000 && 4 <= n <= 32 && 500 <= t_us <= 10000;
+    assigns \nothing;
+    ensures \result == dropout_mmps2 * n * t_us / 1000000;
+    ensures \result <= 1600000;
+*/
+static uint32_t drop_speed(uint64_t dropout_mmps2, uint64_t n, uint64_t t_us)
+{
+    //@ assert dropout_mmps2 * n * t_us <= 5000000 * 32 * 10000;
+    return (uint32_t)((dropout_mmps2 * n * t_us) / US_PER_S);
+}
+
 /* Derives every per-period constant of valid parameters into *s: pulse
  * limits, window sums, speed scales, the deceleration constant, the rates,
  * the pressure scale and the period counts. ABS_PARAM_SCALING if the sensor
@@ -269,7 +284,7 @@ static uint32_t ramp_per_period(uint32_t decel_mmps2, uint32_t t_us)
             s->ref_ramp_mmps, s->press_scale_q12, s->drop_q8, s->release_q8, s->reapply_q8,
             s->apply_q8, s->spinup_periods, s->hold_periods, s->ref_fault_ramp_mmps,
             s->nose_dead_periods, s->wheel_dead_periods, s->stuck_periods, s->wow_dead_periods,
-            s->press_fault_periods, s->press_tol_dac;
+            s->press_fault_periods, s->press_tol_dac, s->wheel_drop_mmps;
     ensures \result == ABS_PARAM_OK || \result == ABS_PARAM_SCALING || \result == ABS_PARAM_QUANT;
     ensures \result == ABS_PARAM_OK ==>
               abs_quant_ok_old(s->wheel_decel_k, s->wheel_scale_q8, s->nose_scale_q8, p);
@@ -281,6 +296,9 @@ static uint32_t ramp_per_period(uint32_t decel_mmps2, uint32_t t_us)
               1 <= s->wow_dead_periods <= 20000 && 1 <= s->press_fault_periods <= 20000;
     ensures SR_17_tolerance: \result == ABS_PARAM_OK ==> s->press_tol_dac ==
               \old((p->press_fault_kpa * ABS_DAC_MAX) / p->io.supply_kpa);
+    ensures SR_15_drop_speed: \result == ABS_PARAM_OK ==> s->wheel_drop_mmps <= 1600000 &&
+              s->wheel_drop_mmps ==
+                \old(p->wheel_dropout_mmps2 * p->window_periods * p->io.period_us / 1000000);
 */
 static int derive_constants(abs_state_t *s, const abs_params_t *p)
 {
@@ -321,6 +339,7 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
     const uint32_t press_fault = periods_of_ms(p->press_fault_ms, p->io.period_us);
     /* SR-17: at most 10000 kPa x 4095 / 1000 kPa = 40950 counts */
     const uint32_t press_tol = ((uint32_t)p->press_fault_kpa * ABS_DAC_MAX) / p->io.supply_kpa;
+    const uint32_t dspeed = drop_speed(p->wheel_dropout_mmps2, n, t);
     //@ assert fault_ramp <= ramp;
     //@ assert nose_dead >= 1 && wheel_dead >= 1;
     //@ assert stuck >= 1 && wow_dead >= 1 && press_fault >= 1 && press_tol <= 40950;
@@ -350,6 +369,7 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
     s->wow_dead_periods = (uint16_t)wow_dead;
     s->press_fault_periods = (uint16_t)press_fault;
     s->press_tol_dac = (uint16_t)press_tol;
+    s->wheel_drop_mmps = dspeed;
     /*@ assert stored_scaling: s->window == n && s->wheel_max_pulses == wmax &&
                s->nose_max_pulses == nmax && s->wheel_sum_max == wsum &&
                s->nose_sum_max == nsum && s->wheel_scale_q8 == wscale &&
@@ -360,7 +380,8 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
     /*@ assert stored_nose: s->ref_fault_ramp_mmps == fault_ramp &&
                s->nose_dead_periods == nose_dead && s->wheel_dead_periods == wheel_dead; */
     /*@ assert stored_fmea: s->stuck_periods == stuck && s->wow_dead_periods == wow_dead &&
-               s->press_fault_periods == press_fault && s->press_tol_dac == press_tol; */
+               s->press_fault_periods == press_fault && s->press_tol_dac == press_tol &&
+               s->wheel_drop_mmps == dspeed; */
     /* refused after the stores so that a refused set still shows the
      * derived steps it was refused for (the host names them in its message) */
     if (quant_ok == 0) {
@@ -377,7 +398,7 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
             s->since_wow, s->wow, s->spun_up, s->decel_flag, s->slip_flag, s->lock_flag,
             s->recovering, s->modulating, s->situation, s->nose_quiet, s->nose_dead,
             s->wheel_bad, s->wheel_dead, s->nose_same, s->wow_bad, s->wow_dead, s->press_bad,
-            s->press_dead, s->wheel_same;
+            s->press_dead, s->wheel_same, s->wheel_seen, s->wheel_drop;
     ensures \forall integer j; 0 <= j < ABS_RING_SIZE ==> s->wheel_ring[j] == 0 && s->nose_ring[j] == 0;
     ensures s->head == 0 && s->last_wheel_pulses == 0;
     ensures s->wheel_mmps == 0 && s->nose_mmps == 0 && s->ref_mmps == 0 && s->decel_mmps2 == 0;
@@ -388,6 +409,7 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
     ensures s->nose_quiet == 0 && s->nose_dead == 0 && s->wheel_bad == 0 && s->wheel_dead == 0;
     ensures s->nose_same == 0 && s->wow_bad == 0 && s->wow_dead == 0 && s->press_bad == 0 &&
             s->press_dead == 0 && s->wheel_same == 0;
+    ensures s->wheel_seen == 0 && s->wheel_drop == 0;
 */
 static void reset_dynamic(abs_state_t *s)
 {
@@ -429,6 +451,8 @@ static void reset_dynamic(abs_state_t *s)
     s->press_bad = 0u;
     s->press_dead = 0u;
     s->wheel_same = 0u;
+    s->wheel_seen = 0u;
+    s->wheel_drop = 0u;
 }
 
 /* SR-11: "invalid parameters are refused at init". */

@@ -148,7 +148,21 @@
     X(PRESSURE, press_fault_ms, uint16_t, RANGE, 50, 5000, NONE, 200,                                 \
       "press_fault_s", "s", 1000,                                                                     \
       "a pressure disagreement lasting this long raises the BRAKE_PRESSURE fault; the skid-onset "    \
-      "pressure is then taken from the command")
+      "pressure is then taken from the command")                                                     \
+    /* SR-04: a wheel spinning up accelerates at 55-90 m/s^2 on snow (more on dry) until it      */ \
+    /* reaches the ground speed, then slows with the aircraft; 10 m/s^2 is three pulse steps of  */ \
+    /* the deceleration estimate at the defaults (3.36 m/s^2)                                     */ \
+    X(SPINUP, spinup_accel_mmps2, uint32_t, RANGE, 1000, 200000, NONE, 10000,                         \
+      "spinup_accel_mps2", "m/s2", 1000,                                                              \
+      "spin-up (2E) ends only once the wheel accelerates slower than this (it has reached the "       \
+      "ground speed)")                                                                                \
+    /* SR-15: faster than the brake can stop the wheel (192 kN m / 110 kg m^2 x 0.56 m =          */ \
+    /* 977 m/s^2); the fastest lock measured without fault is 658 m/s^2 (mu_max 0.01 patch)       */ \
+    X(LOCK, wheel_dropout_mmps2, uint32_t, RANGE, 500000, 5000000, NONE, 1300000,                     \
+      "wheel_dropout_mps2", "m/s2", 1000,                                                             \
+      "a wheel reading that falls faster than this is a sensor drop-out: only then, or before the "  \
+      "wheel first reads spin-up speed, or below the speed at which a drop-out would show, does a "   \
+      "locked reading count towards the SR-15 declaration")
 
 /* The I/O configuration (abs_io_config_t, abs_frame.h): the same columns
  * without the INI ones (the simulator derives these from the aircraft and

@@ -141,6 +141,8 @@ typedef struct abs_decision {
     uint16_t press_bad;    /* SR-17 monitor: pressure-command disagreements, saturating */
     uint8_t press_dead;    /* pressure loop declared failed (latched) */
     uint16_t wheel_same;   /* SR-18 monitor: periods repeating a non-zero wheel count, saturating */
+    uint8_t wheel_seen;    /* SR-15: the wheel has read spin-up speed since touchdown */
+    uint8_t wheel_drop;    /* SR-15: the locked reading began with a drop-out */
 } abs_decision_t;
 
 /* Ranges of the decision record after each stage (macros, not predicates,
@@ -154,7 +156,8 @@ typedef struct abs_decision {
     ((d)->nose_quiet <= (dead_periods) && (d)->nose_dead <= 1)
 
 #define abs_wheel_mon_ok(d, dead_periods)                                                 \
-    ((d)->wheel_bad <= (dead_periods) && (d)->wheel_dead <= 1)
+    ((d)->wheel_bad <= (dead_periods) && (d)->wheel_dead <= 1 && (d)->wheel_seen <= 1 &&     \
+     (d)->wheel_drop <= 1)
 
 #define abs_fmea_mon_ok(d, s)                                                             \
     ((d)->nose_same <= (s)->stuck_periods && (d)->wow_bad <= (s)->wow_dead_periods &&  \
@@ -479,22 +482,28 @@ static uint16_t next_since_wow(uint8_t wow, uint16_t since)
  * and set once the wheel is up to speed or the spin-up time has run out. */
 /*@ requires wow <= 1 && spun_up <= 1;
     requires 0 <= wheel <= ABS_SPEED_MAX && 0 <= ref <= ABS_SPEED_MAX;
-    requires ratio_q10 <= 1024 && speed_mmps <= 60000;
+    requires ratio_q10 <= 1024 && speed_mmps <= 60000 && accel_mmps2 <= 200000;
     assigns \nothing;
     ensures \result <= 1;
     ensures wow == 0 ==> \result == 0;
     ensures wow == 1 && spun_up == 1 ==> \result == 1;
     ensures SR_04_spinup_rule: \result == abs_spinup(wow, spun_up, since, timeout_periods, wheel, ref,
-                                                     speed_mmps, ratio_q10);
+                                                     speed_mmps, ratio_q10, decel, accel_mmps2);
 */
 static uint8_t spinup_latch(uint8_t wow, uint8_t spun_up, uint16_t since, uint16_t timeout_periods,
-                            int32_t wheel, int32_t ref, uint32_t speed_mmps, uint16_t ratio_q10)
+                            int32_t wheel, int32_t ref, uint32_t speed_mmps, uint16_t ratio_q10,
+                            int32_t decel, uint32_t accel_mmps2)
 {
     if (wow == 0u) {
         return 0u;
     }
+    /* a wheel still accelerating faster than accel_mmps2 has not reached the
+     * ground speed: before the nose wheel turns, the reference is the wheel
+     * itself, and braking a half spun-up wheel leaves a reference that a deep
+     * skid on a low-friction runway drags down with it */
     if (spun_up != 0u || since >= timeout_periods ||
-        (wheel >= (int32_t)speed_mmps && wheel * 1024 >= (int32_t)ratio_q10 * ref)) {
+        (wheel >= (int32_t)speed_mmps && wheel * 1024 >= (int32_t)ratio_q10 * ref &&
+         decel >= -(int32_t)accel_mmps2)) {
         return 1u;
     }
     return 0u;
@@ -623,18 +632,24 @@ static void estimate_reference(const abs_state_t *s, const abs_inputs_t *v, abs_
 
 /* SR-15: "a wheel sensor that reads what no wheel can do is declared
  * failed". A dead transducer reads 0, which is also what a locked wheel
- * reads; the difference is time: the unit releases a locked wheel (3E) and
- * a released wheel spins up again within a fraction of a second on any
- * runway, so a reading below lock_enter_ratio x the reference that lasts
- * wheel_dead_periods with the unit armed and the reference at low_speed or
- * faster is the sensor, not the wheel. A count stuck high shows as a wheel
+ * reads. The unit releases a locked wheel (3E), and a released wheel spins
+ * up again within a fraction of a second where there is friction; on a
+ * section of mu_max <= 0.03 it stays stopped for as long as the crossing
+ * lasts, so time alone cannot tell the two apart. A locked reading
+ * therefore counts towards wheel_dead_periods only where it cannot be a
+ * stopped wheel: the wheel has not read spin-up speed since touchdown (a
+ * sensor dead from the start), or the reading fell faster than any brake
+ * can stop a wheel (a drop-out: a dead sensor at speed v falls by v within
+ * one window), or the reference is below the speed at which a drop-out
+ * would show as one (wheel_drop_mmps). A count stuck high shows as a wheel
  * faster than the nose wheel by wheel_over_ratio, which a free-rolling or
  * braked wheel cannot be. SR-18: a count stuck at a non-zero value (the
  * last period's count repeated for stuck_periods on the ground) is a
  * failure too: a braked wheel's count varies even more than a free one's.
  * The failure is latched (an intermittent sensor is
  * not trusted again in the same landing): WHEEL fault, antiskid inop, the
- * pedal passes through (manual braking). */
+ * pedal passes through (manual braking). SR-10: so is an out-of-range
+ * count. */
 /*@ requires \valid_read(s) && \valid_read(p) && \valid_read(v) && \valid(d);
     requires \separated(d, s) && \separated(d, p) && \separated(d, v);
     requires 1 <= s->wheel_dead_periods <= 20000 && s->wheel_bad <= s->wheel_dead_periods;
@@ -649,8 +664,17 @@ static void estimate_reference(const abs_state_t *s, const abs_inputs_t *v, abs_
     requires v->wow <= 1 && v->armed <= 1 && v->wheel_valid <= 1 && v->nose_valid <= 1;
     requires d->faults <= 15;
     requires v->wheel_valid == 1 <==> !abs_fault_set(d->faults, ABS_FAULT_WHEEL_SENSOR);
-    assigns d->wheel_bad, d->wheel_same, d->wheel_dead, d->faults;
+    requires s->wheel_seen <= 1 && s->wheel_drop <= 1 && s->wheel_drop_mmps <= ABS_SPEED_MAX;
+    requires p->spinup_speed_mmps <= 60000 && p->wheel_dropout_mmps2 <= 5000000;
+    assigns d->wheel_bad, d->wheel_same, d->wheel_dead, d->faults, d->wheel_seen, d->wheel_drop;
     ensures abs_wheel_mon_ok(d, s->wheel_dead_periods);
+    ensures SR_15_seen: d->wheel_seen ==
+              abs_wheel_seen(v->wow, s->wheel_seen, v->wheel_valid, d->wheel_mmps, p->spinup_speed_mmps);
+    ensures SR_15_drop: d->wheel_drop ==
+              abs_wheel_drop(abs_wheel_reads_locked(v->wow, v->armed, v->wheel_valid, d->ref_mmps,
+                                                    d->wheel_mmps, p->low_speed_mmps,
+                                                    p->lock_enter_ratio_q10),
+                             s->wheel_drop, d->decel_mmps2, p->wheel_dropout_mmps2);
     ensures d->wheel_same <= s->stuck_periods;
     ensures SR_18_wheel_count: d->wheel_same ==
               abs_count(abs_count_repeats(v->wow, v->wheel_valid, d->wheel_pulses, s->wheel_ring[s->head]),
@@ -659,12 +683,13 @@ static void estimate_reference(const abs_state_t *s, const abs_inputs_t *v, abs_
               (abs_wheel_implausible(v->wow, v->armed, v->wheel_valid,
                                      abs_nose_usable(v->nose_valid, d->nose_dead), d->ref_mmps,
                                      d->wheel_mmps, d->nose_mmps, p->low_speed_mmps,
-                                     p->lock_enter_ratio_q10, p->wheel_over_ratio_q10) == 1
+                                     p->lock_enter_ratio_q10, p->wheel_over_ratio_q10,
+                                     d->wheel_drop, d->wheel_seen, s->wheel_drop_mmps) == 1
                  ? (s->wheel_bad < s->wheel_dead_periods ? s->wheel_bad + 1 : s->wheel_bad) : 0);
     ensures SR_15_latched: s->wheel_dead == 1 ==> d->wheel_dead == 1;
-    ensures SR_15_SR_18_declared: d->wheel_dead == 1 <==>
+    ensures SR_10_SR_15_SR_18_declared: d->wheel_dead == 1 <==>
               (s->wheel_dead == 1 || d->wheel_bad == s->wheel_dead_periods ||
-               d->wheel_same == s->stuck_periods);
+               d->wheel_same == s->stuck_periods || v->wheel_valid == 0);
     ensures SR_15_fault_bit: d->faults ==
               \old(d->faults) + (d->wheel_dead == 1 && v->wheel_valid == 1 ? ABS_FAULT_WHEEL_SENSOR : 0);
     ensures SR_15_fault_bit_set: d->wheel_dead == 1 ==> abs_fault_set(d->faults, ABS_FAULT_WHEEL_SENSOR);
@@ -682,13 +707,27 @@ static void wheel_monitor(const abs_state_t *s, const abs_params_t *p, const abs
     const uint32_t ref = (uint32_t)d->ref_mmps;
     const uint32_t nose = (uint32_t)d->nose_mmps;
     const uint8_t nose_ok = (v->nose_valid != 0u && d->nose_dead == 0u) ? 1u : 0u;
-    const uint8_t reads_locked = (wheel_q10 < (uint32_t)p->lock_enter_ratio_q10 * ref) ? 1u : 0u;
+    const uint8_t in_charge = (v->wow == 1u && v->armed == 1u && v->wheel_valid == 1u &&
+                               ref >= p->low_speed_mmps) ? 1u : 0u;
+    const uint8_t reads_locked =
+        (in_charge != 0u && wheel_q10 < (uint32_t)p->lock_enter_ratio_q10 * ref) ? 1u : 0u;
     const uint8_t reads_fast =
         (nose_ok != 0u && nose >= p->low_speed_mmps &&
          wheel_q10 > (uint32_t)p->wheel_over_ratio_q10 * nose) ? 1u : 0u;
+    const uint8_t seen = (v->wow == 1u && (s->wheel_seen == 1u ||
+                          (v->wheel_valid == 1u && d->wheel_mmps >= (int32_t)p->spinup_speed_mmps)))
+                             ? 1u : 0u;
+    const uint8_t drop = (reads_locked != 0u && (s->wheel_drop == 1u ||
+                          d->decel_mmps2 >= (int32_t)p->wheel_dropout_mmps2)) ? 1u : 0u;
+    /*@ assert locked_rule: reads_locked ==
+          abs_wheel_reads_locked(v->wow, v->armed, v->wheel_valid, d->ref_mmps, d->wheel_mmps,
+                                 p->low_speed_mmps, p->lock_enter_ratio_q10); */
+    //@ assert drop_rule: drop == abs_wheel_drop(reads_locked, s->wheel_drop, d->decel_mmps2, p->wheel_dropout_mmps2);
+    /* a locked reading that a wheel stopped on a low-friction section could give is not counted */
+    const uint8_t sensor_like =
+        (drop != 0u || seen == 0u || ref < s->wheel_drop_mmps) ? 1u : 0u;
     uint16_t bad = 0u;
-    if (v->wow == 1u && v->armed == 1u && v->wheel_valid == 1u && ref >= p->low_speed_mmps &&
-        (reads_locked != 0u || reads_fast != 0u)) {
+    if (in_charge != 0u && ((reads_locked != 0u && sensor_like != 0u) || reads_fast != 0u)) {
         bad = (s->wheel_bad < s->wheel_dead_periods) ? (uint16_t)(s->wheel_bad + 1u) : s->wheel_bad;
     }
     uint16_t same = 0u;
@@ -697,8 +736,12 @@ static void wheel_monitor(const abs_state_t *s, const abs_params_t *p, const abs
         same = (s->wheel_same < s->stuck_periods) ? (uint16_t)(s->wheel_same + 1u)
                                                   : s->wheel_same;
     }
+    /* SR-10: an out-of-range count is latched as a failure too: a sensor
+     * that is over range only at the higher speeds would otherwise toggle
+     * modulation and the annunciation with every skid (SYS-04: 46-50
+     * antiskid_inop changes per rollout, wheel locks between them) */
     const uint8_t dead = (s->wheel_dead == 1u || bad == s->wheel_dead_periods ||
-                          same == s->stuck_periods) ? 1u : 0u;
+                          same == s->stuck_periods || v->wheel_valid == 0u) ? 1u : 0u;
     /* an out-of-range count has set the bit already (validate_inputs) */
     uint8_t faults = d->faults;
     if (dead == 1u && v->wheel_valid == 1u) {
@@ -708,6 +751,8 @@ static void wheel_monitor(const abs_state_t *s, const abs_params_t *p, const abs
     d->wheel_same = same;
     d->wheel_dead = dead;
     d->faults = faults;
+    d->wheel_seen = seen;
+    d->wheel_drop = drop;
 }
 
 /* Mode of the period: touchdown latches (1E, 2E), manual braking, and the
@@ -728,7 +773,8 @@ static void wheel_monitor(const abs_state_t *s, const abs_params_t *p, const abs
     check ensures d->since_wow == (v->wow == 0 ? 0 : (s->since_wow < 65535 ? s->since_wow + 1 : 65535));
     check ensures SR_04_spinup: d->spun_up == abs_spinup(v->wow, s->spun_up, d->since_wow, s->spinup_periods,
                                                    d->wheel_mmps, d->ref_mmps, p->spinup_speed_mmps,
-                                                   p->spinup_ratio_q10);
+                                                   p->spinup_ratio_q10, d->decel_mmps2,
+                                                   p->spinup_accel_mmps2);
     ensures SR_13_SR_15_passthrough: d->passthrough ==
               (v->armed == 0 || v->wheel_valid == 0 || d->wheel_dead == 1 ||
                d->ref_mmps < p->low_speed_mmps ? 1 : 0);
@@ -757,7 +803,8 @@ static void decide_mode(const abs_state_t *s, const abs_params_t *p, const abs_i
     const int32_t ref = d->ref_mmps;
     const uint16_t since_wow = next_since_wow(v->wow, s->since_wow);
     const uint8_t spun_up = spinup_latch(v->wow, s->spun_up, since_wow, s->spinup_periods, wheel,
-                                         ref, p->spinup_speed_mmps, p->spinup_ratio_q10);
+                                         ref, p->spinup_speed_mmps, p->spinup_ratio_q10,
+                                         d->decel_mmps2, p->spinup_accel_mmps2);
     /* SR-13, SR-15: manual braking when the unit cannot or must not modulate */
     const uint8_t passthrough = (v->armed == 0u || v->wheel_valid == 0u || d->wheel_dead != 0u ||
                                  ref < (int32_t)p->low_speed_mmps) ? 1u : 0u;
@@ -992,7 +1039,7 @@ static void store_counts(abs_state_t *s, uint16_t head, uint16_t wheel, uint16_t
             s->decel_flag, s->slip_flag, s->onset_dac, s->recovering, s->hold_left,
             s->reapply_target_dac, s->cmd_q8, s->situation, s->nose_quiet, s->nose_dead,
             s->wheel_bad, s->wheel_dead, s->nose_same, s->wow_bad, s->wow_dead, s->press_bad,
-            s->press_dead, s->wheel_same, *out;
+            s->press_dead, s->wheel_same, s->wheel_seen, s->wheel_drop, *out;
     // abs_state_ok(s), part by part (one goal for all of it timed out; with
     // the FMEA monitors' stores, initialized on its own too)
     ensures s->initialized == 1;
@@ -1023,6 +1070,8 @@ static void store_counts(abs_state_t *s, uint16_t head, uint16_t wheel, uint16_t
     ensures s->press_bad == \old(d->press_bad) && s->press_dead == \old(d->press_dead);
     ensures s->nose_quiet == \old(d->nose_quiet) && s->nose_dead == \old(d->nose_dead);
     ensures s->wheel_bad == \old(d->wheel_bad) && s->wheel_dead == \old(d->wheel_dead);
+    ensures s->wheel_seen == \old(d->wheel_seen) && s->wheel_drop == \old(d->wheel_drop) &&
+            s->wheel_drop_mmps == \old(s->wheel_drop_mmps);
     ensures s->nose_mmps == \old(d->nose_mmps) && s->wow == \old(d->wow) &&
             s->spun_up == \old(d->spun_up);
     ensures s->since_wow == \old(d->since_wow) && s->onset_dac == \old(d->onset_dac) &&
@@ -1085,6 +1134,8 @@ static void store_state(abs_state_t *s, abs_output_t *out, const abs_decision_t 
     s->wow_dead = n.wow_dead;
     s->press_bad = n.press_bad;
     s->press_dead = n.press_dead;
+    s->wheel_seen = n.wheel_seen;
+    s->wheel_drop = n.wheel_drop;
 }
 
 /* Every stage before store_state reads the state as it was at entry. */

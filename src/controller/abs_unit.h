@@ -105,6 +105,10 @@ typedef struct abs_state {
     uint16_t press_bad;          /* consecutive pressure-command disagreements (SR-17), saturating */
     uint8_t press_dead;          /* pressure loop declared failed (latched until abs_init) */
     uint16_t wheel_same;         /* consecutive periods with the last non-zero wheel count (SR-18), saturating */
+    /* SR-15 discriminator: where a locked reading can be a stopped wheel */
+    uint32_t wheel_drop_mmps;    /* reference speed below which a drop-out cannot show as one */
+    uint8_t wheel_seen;          /* the wheel has read spin-up speed since touchdown */
+    uint8_t wheel_drop;          /* the present locked reading began with a drop-out */
 } abs_state_t;
 
 #include "../../spec/abs_state_logic.h"
@@ -209,13 +213,23 @@ const char *abs_param_error_text(int code);
                                      abs_nose_usable(\old(in->nose_pulses) <= s->nose_max_pulses ? 1 : 0,
                                                      s->nose_dead),
                                      s->ref_mmps, s->wheel_mmps, s->nose_mmps, \old(p->low_speed_mmps),
-                                     \old(p->lock_enter_ratio_q10), \old(p->wheel_over_ratio_q10)) == 1
+                                     \old(p->lock_enter_ratio_q10), \old(p->wheel_over_ratio_q10),
+                                     s->wheel_drop, s->wheel_seen, s->wheel_drop_mmps) == 1
                  ? (\old(s->wheel_bad) < s->wheel_dead_periods ? \old(s->wheel_bad) + 1 : \old(s->wheel_bad))
                  : 0);
+    ensures SR_15_seen: s->wheel_seen ==
+              abs_wheel_seen(s->wow, \old(s->wheel_seen), \old(in->wheel_pulses) <= s->wheel_max_pulses ? 1 : 0,
+                             s->wheel_mmps, \old(p->spinup_speed_mmps));
+    ensures SR_15_drop: s->wheel_drop ==
+              abs_wheel_drop(abs_wheel_reads_locked(s->wow, \old(in->abs_switch) == 1 ? 1 : 0,
+                                                    \old(in->wheel_pulses) <= s->wheel_max_pulses ? 1 : 0,
+                                                    s->ref_mmps, s->wheel_mmps, \old(p->low_speed_mmps),
+                                                    \old(p->lock_enter_ratio_q10)),
+                             \old(s->wheel_drop), s->decel_mmps2, \old(p->wheel_dropout_mmps2));
     ensures SR_15_latched: \old(s->wheel_dead) == 1 ==> s->wheel_dead == 1;
-    ensures SR_15_SR_18_declared_when_implausible: s->wheel_dead == 1 <==>
+    ensures SR_10_SR_15_SR_18_declared: s->wheel_dead == 1 <==>
               (\old(s->wheel_dead) == 1 || s->wheel_bad == s->wheel_dead_periods ||
-               s->wheel_same == s->stuck_periods);
+               s->wheel_same == s->stuck_periods || \old(in->wheel_pulses) > s->wheel_max_pulses);
     ensures SR_18_wheel_count: s->wheel_same ==
               abs_count(abs_count_repeats(s->wow, \old(in->wheel_pulses) <= s->wheel_max_pulses ? 1 : 0,
                                          \old(in->wheel_pulses), \old(s->wheel_ring[s->head])),

@@ -619,9 +619,16 @@ static void test_SR_10_wheel_count_out_of_range(void **state)
     assert_int_equal(r.out.valve_dac, 4095u);
     /* the bad count is not used: speed estimate continuous */
     assert_true(r.s.wheel_mmps > 55000 && r.s.wheel_mmps < 62000);
-    f.wheel_pulses = r.s.wheel_max_pulses;
-    abs_step(&r.s, &r.p, &f, &r.out);
-    assert_false(r.out.faults & ABS_FAULT_WHEEL_SENSOR);
+    /* latched (SYS-04): an in-range count again does not re-arm the unit */
+    assert_int_equal(r.s.wheel_dead, 1u);
+    for (int i = 0; i < 200; i++) {
+        rig_step(&r, 58.0, 60.0, 1023u, 1u, 1u); /* good counts again */
+        if (r.out.faults != ABS_FAULT_WHEEL_SENSOR) {
+            fail_msg("period %d: faults 0x%x", i, r.out.faults);
+        }
+        assert_int_equal(r.out.antiskid_inop, 1u);
+        assert_int_equal(r.out.valve_dac, 4095u);
+    }
 }
 
 static void test_SR_10_nose_sensor_invalid_reference_fallback(void **state)
@@ -813,7 +820,9 @@ static void test_reset_at_speed_recovers_without_lock(void **state)
             released++;
         }
     }
-    assert_true(released <= (int)r.s.window);
+    /* the deceleration estimate compares two windows: until both hold counts
+     * the refilling window reads as a wheel still spinning up (SR-04) */
+    assert_true(released <= 2 * (int)r.s.window);
     assert_int_equal(r.s.spun_up, 1u);
     assert_int_equal(r.s.modulating, 1u);
     assert_true(r.out.valve_dac > 0u);
@@ -873,12 +882,16 @@ static void test_SR_14_no_declaration_below_spinup_speed_or_airborne(void **stat
     abs_frame_t bad_wheel = {500u, 1023u, (uint16_t)(r.s.wheel_max_pulses + 1u), 0u, 1u, 1u};
     abs_step(&r.s, &r.p, &bad_wheel, &r.out);
     assert_int_equal(r.s.nose_quiet, 0u);
-    /* airborne (no weight on wheels): the nose wheel does not turn */
+    /* airborne (no weight on wheels): the nose wheel does not turn (a unit
+     * without the wheel failure, which SR-10 latches) */
+    rig_t q;
+    rig_init(&q);
+    rig_rollout(&q, 60.0);
     for (int i = 0; i < n + 10; i++) {
-        rig_step(&r, 60.0, 0.0, 0u, 0u, 1u);
+        rig_step(&q, 60.0, 0.0, 0u, 0u, 1u);
     }
-    assert_int_equal(r.s.nose_dead, 0u);
-    assert_int_equal(r.out.faults, 0u);
+    assert_int_equal(q.s.nose_dead, 0u);
+    assert_int_equal(q.out.faults, 0u);
 }
 
 static void test_SR_14_failure_latched_and_fault_ramp_used(void **state)
