@@ -15,9 +15,12 @@ $(BUILD)/.bootstrapped: $(BOOTSTRAP) tools/versions.env
 
 $(BUILD)/obj/%.o: %.c | $(BUILD)/.bootstrapped
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) $(CFLAGS) -MMD -MP -c $< -o $@
+	$(CC) $(call layer_cppflags,$<) $(CFLAGS) -MMD -MP -c $< -o $@
 
-$(LIB): $(LIB_OBJS)
+# one archive per layer (mk/common.mk LAYERS)
+$(foreach l,$(LAYERS),$(eval $(call layer_archive,$(l)): \
+  $(patsubst %.c,$(BUILD)/obj/%.o,$(wildcard src/$(l)/*.c))))
+$(BUILD)/lib/libskidproof_%.a:
 	@mkdir -p $(dir $@)
 	rm -f $@ && ar rcs $@ $^
 
@@ -38,6 +41,19 @@ run: $(BIN)
 	@echo "make run: campaign table $(BUILD)/campaign/campaign.csv; per scenario" \
 	  "$(BUILD)/campaign/<name>/summary.json and trace.csv"
 
-# Every test. Fragments add their pieces to CHECK_TARGETS.
+# Every test, in the order make runs them (each defined in its fragment):
+#   lint                   cppcheck and clang-tidy (mk/lint.mk)
+#   layers-check           wrong-way includes fail to compile (mk/layers.mk)
+#   test                   every cmocka binary (mk/test.mk)
+#   coverage-gate          line and branch coverage, gcovr's gates (mk/coverage.mk)
+#   mcdc-gate              MC/DC of the controller (mk/mcdc.mk)
+#   fuzz-replay            the committed corpora, no crash (mk/fuzz.mk)
+#   faults-check           the reduced FMEA fault grid (mk/faults.mk)
+#   property-gate-selftest the required-property gate fails on a dropped property (mk/proof.mk)
+#   proof-replay-check     the WP proofs replayed offline from the cache, 100 % (mk/proof.mk)
+#   trace-selftest         the traceability check fails on a wrong row (mk/report.mk)
+#   trace-check            traceability resolved exactly (mk/report.mk)
+CHECK_TARGETS := lint layers-check test coverage-gate mcdc-gate fuzz-replay faults-check \
+                 property-gate-selftest proof-replay-check trace-selftest trace-check
 check: $(CHECK_TARGETS)
 	@echo "make check: all of [$(CHECK_TARGETS)] passed"

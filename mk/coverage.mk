@@ -63,4 +63,3 @@ coverage-gate-src: coverage
 coverage-gate-controller: coverage
 	tools/coverage_gate.sh $(COV_REPORT)/controller.json controller $(COV_GATE_CTRL_LINE) $(COV_GATE_CTRL_BRANCH)
 
-CHECK_TARGETS += coverage-gate

@@ -11,4 +11,3 @@ faults: $(BIN)
 
 faults-check: $(BIN)
 	@tools/faults/grid.py --reduced --out $(BUILD)/faults-check --check tools/faults/expected.tsv
-CHECK_TARGETS += faults-check

@@ -13,4 +13,3 @@ clang-tidy: | $(BUILD)/.bootstrapped
 	clang-tidy --quiet $(LINT_SRCS) -- $(CSTD) $(CPPFLAGS) 2>&1 | grep -v '^[0-9]* warnings generated' ; \
 	  exit $${PIPESTATUS[0]}
 
-CHECK_TARGETS += lint

@@ -126,7 +126,6 @@ PROOF_controller_REQUIREMENTS := spec/requirements.md
 # and on a report property that the manifest leaves out
 property-gate-selftest:
 	@tools/property_gate_selftest.sh
-CHECK_TARGETS += property-gate-selftest
 
 # $(1) module: proof-<m>-<part> / proof-replay-<m>-<part> (one run each, so
 # that make -j2 runs them side by side) and proof-<m> / proof-replay-<m>.
@@ -158,4 +157,3 @@ proof-replay: $(addprefix proof-replay-,$(PROOF_MODULES))
 proof-replay-check:
 	@$(MAKE) --no-print-directory -j2 proof-replay
 
-CHECK_TARGETS += proof-replay-check

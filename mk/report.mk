@@ -40,4 +40,3 @@ trace-check: proof-replay-check
 	@python3 tools/evidence/tracematrix.py --wp $(PROOF_REPORTS)
 trace-selftest:
 	@tools/evidence/tracematrix_selftest.sh
-CHECK_TARGETS += trace-selftest trace-check

@@ -20,4 +20,3 @@ test: $(TEST_BINS) $(BIN)
 	  if [ $$rc -ne 0 ]; then $$t || true; echo "FAILED: $$t ($$rc)"; fail=1; else echo "   passed"; fi; \
 	done; exit $$fail
 
-CHECK_TARGETS += test

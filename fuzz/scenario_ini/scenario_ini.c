@@ -3,7 +3,7 @@
  *
  * Targets: scenario_file_load (src/io/scenario_ini.c) and through it
  * ini_load (ini_loader.c, libinih's ini_parse_stream), key_table_set and
- * value_parse (every key type), abs_config_set ([abs], src/sim/abs_config.c),
+ * value_parse (every key type), abs_config_set ([abs], src/io/abs_config.c),
  * scenario_group_from_name, and the cross-field checks (abs_init,
  * plant_params_check, plant_init).
  *

@@ -7,7 +7,7 @@
 #define US_PER_S 1000000ull
 
 /* The ranges are the rows of abs_param_table.h; the host names the
- * offending key and its range in SI (src/sim/abs_config.c). */
+ * offending key and its range in SI (src/io/abs_config.c). */
 static const char *const abs_param_texts[ABS_PARAM_COUNT] = {
     "parameters valid",
     "io (control period, sensor teeth, radii, pressure spans) out of range (abs_param_table.h)",

@@ -5,7 +5,7 @@
  * (abs_params.h), its default (abs_params.c), the range abs_init accepts
  * (the C checks in abs_init.c, the ACSL predicates in
  * spec/abs_state_logic.h), the [abs] INI key with its SI unit, scale and
- * one-line description (src/sim/abs_config.c, hence `skidproof keys` and
+ * one-line description (src/io/abs_config.c, hence `skidproof keys` and
  * docs/scenarios.md) and the fuzz harness's draws (fuzz/abs_step). They are
  * all expanded from here (X-macro); nothing else writes a range out.
  *

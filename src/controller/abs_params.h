@@ -12,7 +12,7 @@
  * abs_param_table.h, from which the struct, the defaults, abs_init's checks,
  * the ACSL predicate abs_params_ok (spec/abs_state_logic.h) and the [abs]
  * keys are expanded.
- * Host code converts SI scenario values into these fields (src/sim/abs_config.c).
+ * Host code converts SI scenario values into these fields (src/io/abs_config.c).
  */
 #ifndef SKIDPROOF_ABS_PARAMS_H
 #define SKIDPROOF_ABS_PARAMS_H

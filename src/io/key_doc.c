@@ -117,7 +117,7 @@ static int write_abs_section(FILE *fp, const scenario_file_t *defaults)
 {
     if (fputs("\n### [abs]\n\nAnti-skid controller thresholds and rates in SI units; "
               "converted to the unit's fixed-point parameters by abs_config_set "
-              "(src/sim/abs_config.c). Used when abs_unit = on.\n\n"
+              "(src/io/abs_config.c). Used when abs_unit = on.\n\n"
               "| key | type | unit | default | range | description |\n"
               "|---|---|---|---|---|---|\n", fp) < 0) {
         return -1;
