@@ -44,16 +44,18 @@ run: $(BIN)
 # Every test, in the order make runs them (each defined in its fragment):
 #   lint                   cppcheck and clang-tidy (mk/lint.mk)
 #   layers-check           wrong-way includes fail to compile (mk/layers.mk)
-#   test                   every cmocka binary (mk/test.mk)
-#   coverage-gate          line and branch coverage, gcovr's gates (mk/coverage.mk)
-#   mcdc-gate              MC/DC of the controller (mk/mcdc.mk)
+#   coverage-gate          every cmocka binary (mk/test.mk) and the corpus replay, built
+#                          once with gcov: a failed test fails it; then gcovr's line
+#                          and branch gates (mk/coverage.mk)
+#   mcdc-gate              the controller's tests again, built with clang's MC/DC
+#                          instrumentation, and its gate (mk/mcdc.mk)
 #   fuzz-replay            the committed corpora, no crash (mk/fuzz.mk)
 #   faults-check           the reduced FMEA fault grid (mk/faults.mk)
 #   property-gate-selftest the required-property gate fails on a dropped property (mk/proof.mk)
 #   proof-replay-check     the WP proofs replayed offline from the cache, 100 % (mk/proof.mk)
 #   trace-selftest         the traceability check fails on a wrong row (mk/report.mk)
 #   trace-check            traceability resolved exactly (mk/report.mk)
-CHECK_TARGETS := lint layers-check test coverage-gate mcdc-gate fuzz-replay faults-check \
+CHECK_TARGETS := lint layers-check coverage-gate mcdc-gate fuzz-replay faults-check \
                  property-gate-selftest proof-replay-check trace-selftest trace-check
 check: $(CHECK_TARGETS)
 	@echo "make check: all of [$(CHECK_TARGETS)] passed"

@@ -5,7 +5,8 @@
 # reports/coverage/html/index.html (lcov, not committed), cobertura.xml,
 # summary.json (whole src/, per file) and controller.json (gcovr JSON
 # summaries), plus uncovered.txt (files, lines and branches not covered).
-# `make coverage-gate` (tools/coverage_gate.sh) fails below the gates.
+# `make coverage-gate` fails below the gates (gcovr's own --fail-under-line
+# and --fail-under-branch, on the full JSON tracefile of the run).
 # MC/DC of the controller (clang-19): mk/mcdc.mk.
 #
 # Defensive code that cannot be reached is marked the SQLite way, in the
@@ -36,7 +37,7 @@ coverage: coverage-run
 	lcov --quiet --capture --rc lcov_branch_coverage=1 --directory $(COV_BUILD)/obj \
 	  --output-file $(COV_BUILD)/lcov.info --exclude '/usr/*'
 	genhtml --quiet --branch-coverage --output-directory $(COV_REPORT)/html $(COV_BUILD)/lcov.info
-	gcovr $(GCOVR_OPTS) --filter 'src/' \
+	gcovr $(GCOVR_OPTS) --filter 'src/' --json $(COV_BUILD)/coverage.json \
 	  --xml $(COV_REPORT)/cobertura.xml --json-summary $(COV_REPORT)/summary.json \
 	  --json-summary-pretty --print-summary $(COV_BUILD)/obj
 	gcovr $(GCOVR_OPTS) --filter 'src/controller/' --json-summary $(COV_REPORT)/controller.json \
@@ -47,10 +48,15 @@ coverage: coverage-run
 	   gcovr $(GCOVR_OPTS) --filter 'src/' --branches $(COV_BUILD)/obj; } > $(COV_REPORT)/uncovered.txt
 	@echo "coverage: HTML in $(COV_REPORT)/html/index.html, gaps in $(COV_REPORT)/uncovered.txt"
 
+# $(call cov_gate,FILTER,LINE%,BRANCH%): gcovr's gates on the run's tracefile
+cov_gate = echo "coverage gate $(1): lines >= $(2) %, branches >= $(3) %"; \
+	gcovr --add-tracefile $(COV_BUILD)/coverage.json --root . --filter '$(1)' --print-summary \
+	  --fail-under-line $(2) --fail-under-branch $(3)
 coverage-gate: coverage
 	@rc=0; \
-	tools/coverage_gate.sh $(COV_REPORT)/controller.json controller $(COV_GATE_CTRL_LINE) $(COV_GATE_CTRL_BRANCH) || rc=1; \
-	tools/coverage_gate.sh $(COV_REPORT)/summary.json src $(COV_GATE_SRC_LINE) $(COV_GATE_SRC_BRANCH) || rc=1; \
+	$(call cov_gate,src/controller/,$(COV_GATE_CTRL_LINE),$(COV_GATE_CTRL_BRANCH)) || rc=1; \
+	$(call cov_gate,src/,$(COV_GATE_SRC_LINE),$(COV_GATE_SRC_BRANCH)) || rc=1; \
+	[ $$rc -eq 0 ] || echo "coverage-gate: FAILED (files and lines: $(COV_REPORT)/uncovered.txt)" >&2; \
 	exit $$rc
 
 # The two halves separately (both in make check through coverage-gate).
@@ -59,7 +65,7 @@ coverage-gate: coverage
 # each justified at the use) and the since_wow saturation has its test.
 .PHONY: coverage-gate-src coverage-gate-controller
 coverage-gate-src: coverage
-	tools/coverage_gate.sh $(COV_REPORT)/summary.json src $(COV_GATE_SRC_LINE) $(COV_GATE_SRC_BRANCH)
+	@$(call cov_gate,src/,$(COV_GATE_SRC_LINE),$(COV_GATE_SRC_BRANCH))
 coverage-gate-controller: coverage
-	tools/coverage_gate.sh $(COV_REPORT)/controller.json controller $(COV_GATE_CTRL_LINE) $(COV_GATE_CTRL_BRANCH)
+	@$(call cov_gate,src/controller/,$(COV_GATE_CTRL_LINE),$(COV_GATE_CTRL_BRANCH))
 
