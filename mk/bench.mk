@@ -8,3 +8,11 @@ $(BENCH_BIN): tests/bench/bench_landing.c $(LIB) | $(BUILD)/.bootstrapped
 
 bench: $(BENCH_BIN)
 	@if command -v taskset >/dev/null; then taskset -c 0 $(BENCH_BIN); else $(BENCH_BIN); fi
+
+# `make bench-campaign`: campaign_speedup_j2 = wall time of -j 1 over -j 2 on
+# the default campaign repeated to at least BENCH_CAMPAIGN_S seconds (the
+# two outputs must be identical). Needs a quiet machine to mean anything.
+BENCH_CAMPAIGN_S ?= 20
+.PHONY: bench-campaign
+bench-campaign: $(BIN)
+	@tools/bench/campaign_speedup.sh $(BIN) $(BENCH_CAMPAIGN_S)
