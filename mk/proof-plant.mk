@@ -16,7 +16,7 @@
 # Settings are fixed here: update and replay must use the same ones so that
 # the cache keys match (Gappa's keys also depend on scheduling: -wp-par 1).
 
-PLANT_WHY3CONFIG := $(CURDIR)/proofs/plant/why3.conf
+PLANT_WHY3CONFIG := $(CURDIR)/proofs/why3.conf
 PLANT_CPP        := -cpp-extra-args="-Isrc/plant"
 PLANT_WP_BASE    := -wp -wp-no-dynamic -warn-signed-overflow -warn-signed-downcast \
                     -warn-unsigned-overflow -warn-unsigned-downcast

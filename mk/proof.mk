@@ -79,7 +79,10 @@ PROOF_controller_rest_FLAGS   := -wp-skip-fct $(call comma_list,$(PROOF_controll
 PROOF_controller_lemmas_FLAGS := -wp-prop=@lemma
 
 PROOF_controller_COMMON := $(WP_COMMON)
-PROOF_controller_GATE   := $(PROOF_DIR)/wp-summary
+# one gate for every module (tools/proof_report_module): per-goal tables,
+# summary line, exit 1 on an unproved goal or a failed smoke test
+PROOF_controller_GATE   := tools/proof_report_module
+PROOF_controller_GATE_ARGS := "IEEE float (default) / integers"
 PROOF_SPLIT_MODULES     += controller
 
 # A module split into parts (PROOF_SPLIT_MODULES) defines PROOF_<m>_PARTS,

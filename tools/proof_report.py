@@ -1,9 +1,8 @@
 #!/usr/bin/env python3
 """proof_report.py REPORT_DIR -- merged proof report of every module.
 
-Reads REPORT_DIR/<module>.goals.json (written by tools/proof_report_module;
-for the controller module it is derived here from the controller's own WP
-log and JSON), eva.json, the run times (time.proof, time.replay) and the
+Reads REPORT_DIR/<module>.goals.json (written by every module's gate,
+tools/proof_report_module), eva.json, the run times (time.proof, time.replay) and the
 tool versions (tools/proof_versions.sh), and writes all.json, all.csv and
 summary.md. Exit 1 if any goal of any module is not proved or an Eva alarm
 has no justification."""
@@ -11,21 +10,6 @@ import csv, glob, json, os, re, subprocess, sys
 
 d = sys.argv[1]
 here = os.path.dirname(os.path.abspath(__file__))
-
-# controller: per-goal rows from its log (tables of its own are left alone)
-for log in sorted(glob.glob(f"{d}/controller.*.log")):
-    mode = log.rsplit(".", 2)[-2]
-    secs = "0"
-    try:
-        mt = re.search(r"\((?:[^,]*, )*?(\d+)s\)", open(f"{d}/controller.summary").read())
-        secs = mt.group(1) if mt else "0"
-    except OSError:
-        pass
-    newest = max(glob.glob(f"{d}/controller.*.log"), key=os.path.getmtime)
-    if log == newest:
-        subprocess.run([f"{here}/proof_report_module", "controller", d, secs, mode, "0",
-                        "IEEE float (default) / integers", "--goals-only"],
-                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
 
 modules, goals = [], []
 for f in sorted(glob.glob(f"{d}/*.goals.json")):
