@@ -11,7 +11,7 @@ Only the text between the GENERATED ROWS markers is replaced."""
 import re
 import sys
 
-UNITS = [('_per_rad', '1/rad'), ('_kgm2', 'kg m^2'), ('_kgpm3', 'kg/m^3'), ('_nspm', 'N s/m'),
+UNITS = [('_m3ps', 'm^3/s'), ('_per_rad', '1/rad'), ('_kgm2', 'kg m^2'), ('_kgpm3', 'kg/m^3'), ('_nspm', 'N s/m'),
          ('_ns2pm2', 'N s^2/m^2'), ('_pasm3', 'Pa s/m^3'), ('_m2pm', 'm^2/m'), ('_mppa', 'm/Pa'),
          ('_nmppa', 'N m/Pa'), ('_npm', 'N/m'), ('_mps2', 'm/s^2'), ('_mps', 'm/s'),
          ('_radps', 'rad/s'), ('_m3', 'm^3'), ('_m2', 'm^2'), ('_kg', 'kg'), ('_pa', 'Pa'),
@@ -34,7 +34,8 @@ SOURCES = [
     ('src/plant/plant.h', [('touchdown', 'initial', 'plant_initial_t')]),
     ('src/sim/scenario.h', [
         ('sim', 'sim', 'sim_config_t'), ('pedal', 'pedal', 'sim_pedal_t'),
-        ('io', 'io', 'sim_io_t'), ('faults', 'faults', 'sim_faults_t')]),
+        ('io', 'io', 'sim_io_t'), ('faults', 'faults', 'sim_faults_t'),
+        ('faults', 'fault_params', 'sim_fault_params_t')]),
 ]
 
 # Fields handled by hand-written rows (or not keys at all), and key renames.
@@ -82,7 +83,7 @@ def rows_for(src, section, path, tname):
             continue
         if (section, name) in RANGE:
             lo, hi = RANGE[(section, name)]
-        elif section == 'faults':
+        elif path == 'faults':  # the onsets; their magnitudes state a range
             lo, hi = FAULT_RANGE
         elif rm:
             lo, hi = rm.groups()

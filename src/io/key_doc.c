@@ -29,7 +29,8 @@ static const section_blurb_t blurbs[] = {
     {"sim", "Run control and metric thresholds."},
     {"pedal", "Pilot brake pedal."},
     {"io", "Sensors and discretes between plant and ABS unit."},
-    {"faults", "Fault injection (times are run times, s since start)."},
+    {"faults", "Fault injection: the onsets (`*_time_s`, run times in s since start), then the "
+              "magnitudes, durations and seed of the fault models (\"Fault models\" above)."},
 };
 
 static const char *type_name(const key_desc_t *d)

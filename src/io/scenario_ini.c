@@ -193,6 +193,11 @@ static int check_cross_fields(const check_ctx_t *c, const scenario_file_t *f)
     if (fr->patch_enabled && !(fr->patch_mu_max_peak < fr->mu_max_peak)) {
         return bad(c, "runway", "patch_mu_max", "must be below mu_max (a low-friction patch)");
     }
+    /* a reduction that does not reduce would be a silent no-fault run */
+    if (!(sc->fault_params.supply_reduced_pa < sc->plant.hydraulics.supply_pressure_pa)) {
+        return bad(c, "faults", "supply_reduced_pa",
+                   "must be below [hydraulics] supply_pressure_pa (a reduced supply)");
+    }
     if (check_strut(c, "nose_strut", &sc->plant.nose_strut) != 0
         || check_strut(c, "main_strut", &sc->plant.main_strut) != 0) {
         return -1;

@@ -71,13 +71,19 @@ void hwio_sample(hwio_state_t *h, const scenario_t *sc, const plant_state_t *s,
             : reading(hwio_adc10(s->brake_pressure_pa, sc->io.pressure_full_scale_pa),
                       l->brake_pressure_adc, f->pressure_zero_time_s, f->pressure_stuck_time_s,
                       t_s);
-    out->pedal_adc = reading(hwio_adc10(pedal_fraction, 1.0), l->pedal_adc, -1.0,
-                             f->pedal_stuck_time_s, t_s);
+    /* an open pedal circuit reads 0: the input is pulled down so that a
+     * broken wire cannot demand braking (no live zero on this ADC) */
+    out->pedal_adc = reading(hwio_adc10(pedal_fraction, 1.0), l->pedal_adc,
+                             f->pedal_open_time_s, f->pedal_stuck_time_s, t_s);
     uint8_t wow = main_stroke_m > sc->io.wow_stroke_m ? 1u : 0u;
     if (hwio_fault_active(f->wow_stuck_air_time_s, t_s)) {
         wow = 0u;
     } else if (hwio_fault_active(f->wow_stuck_ground_time_s, t_s)) {
         wow = 1u;
+    } else if (hwio_fault_active(f->wow_invalid_time_s, t_s)) {
+        /* e.g. the two complementary WOW lines disagree: neither 0 nor 1 */
+        const int v = sc->fault_params.wow_invalid_value;
+        wow = (uint8_t)(v < 2 ? 2 : (v > 255 ? 255 : v));
     }
     out->weight_on_wheels = wow;
     out->abs_switch =

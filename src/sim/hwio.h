@@ -3,7 +3,9 @@
  * 10-bit pressure and pedal ADCs with saturation, wheel-speed pulses per
  * control period with the fractional remainder carried (no pulse is lost),
  * the WOW discrete from main-strut compression, the ABS switch, and the
- * injected sensor, discrete and valve faults (scenario.h sim_faults_t). Also the DAC -> valve pressure command.
+ * injected sensor, discrete and valve faults (scenario.h sim_faults_t; the
+ * pulse-sensor dropouts and noise are in pulse_fault.h, the hydraulic faults
+ * in hyd_fault.h). Also the DAC -> valve pressure command.
  */
 #ifndef SKIDPROOF_HWIO_H
 #define SKIDPROOF_HWIO_H

@@ -35,6 +35,16 @@ void scenario_default(scenario_t *sc)
 #define NO_FAULT(f) sc->faults.f = -1.0;
     SIM_FAULT_FIELDS(NO_FAULT)
 #undef NO_FAULT
+    sc->fault_params.fault_seed = 1;
+    sc->fault_params.main_sensor_dropout_s = 0.0005;
+    sc->fault_params.main_sensor_dropout_gap_s = 0.05;
+    sc->fault_params.main_sensor_noise_rate_hz = 2000.0;
+    sc->fault_params.nose_sensor_noise_rate_hz = 2000.0;
+    sc->fault_params.wow_invalid_value = 2;
+    sc->fault_params.supply_loss_tau_s = 0.5;
+    sc->fault_params.supply_reduced_pa = 10.0e6;
+    sc->fault_params.brake_leak_flow_m3ps = 2.0e-4;
+    sc->fault_params.brake_leak_fluid_m3 = 0.002;
 
     abs_io_config_t io;
     (void)scenario_io_config(sc, &io); /* defaults always fit */

@@ -53,10 +53,10 @@ typedef struct sim_io {
  * the run (< 0 = never). "Stuck" holds the value of the last period before
  * the onset. */
 typedef struct sim_faults {
-    double nose_sensor_fail_time_s;   /* nose-wheel sensor dead from this time (< 0 = never); default -1 */
-    double main_sensor_fail_time_s;   /* main-wheel sensor dead from this time (< 0 = never); default -1 */
-    double pressure_saturate_time_s;  /* pressure ADC stuck at 1023 from this time (< 0 = never); default -1 */
-    double abs_switch_off_time_s;     /* crew switches antiskid off at this time (< 0 = never); default -1 */
+    double nose_sensor_fail_time_s;   /* nose-wheel sensor dead from this time (FM-07; < 0 = never); default -1 */
+    double main_sensor_fail_time_s;   /* main-wheel sensor dead from this time (FM-01; < 0 = never); default -1 */
+    double pressure_saturate_time_s;  /* pressure ADC stuck at 1023 from this time (FM-11; < 0 = never); default -1 */
+    double abs_switch_off_time_s;     /* crew switches antiskid off at this time (FM-21; < 0 = never); default -1 */
     double main_sensor_stuck_time_s;  /* main-wheel pulse count frozen at its last value from this time (FM-02; < 0 = never); default -1 */
     double nose_sensor_stuck_time_s;  /* nose-wheel pulse count frozen at its last value from this time (FM-08; < 0 = never); default -1 */
     double pressure_zero_time_s;      /* pressure ADC reads 0 from this time (FM-10; < 0 = never); default -1 */
@@ -70,7 +70,33 @@ typedef struct sim_faults {
     double missed_period_time_s;      /* the unit misses the first control period at or after this time: the valve keeps its command, the next frame counts two periods of pulses (FM-35; < 0 = never); default -1 */
     double unit_reset_time_s;         /* the unit is reset (abs_init) at the first control period at or after this time (FM-36; < 0 = never); default -1 */
     double inop_stuck_off_time_s;     /* the antiskid-inop annunciation reads off from this time, whatever the unit drives (FM-39; < 0 = never); default -1 */
+    double main_sensor_dropout_time_s;/* main-wheel sensor signal drops out intermittently from this time: the pulses during each dropout are lost (FM-03; < 0 = never); default -1 */
+    double main_sensor_noise_time_s;  /* spurious main-wheel pulses (interference) are counted from this time (FM-04; < 0 = never); default -1 */
+    double nose_sensor_noise_time_s;  /* spurious nose-wheel pulses (interference) are counted from this time (FM-09; < 0 = never); default -1 */
+    double pedal_open_time_s;         /* pedal transducer open circuit from this time: the ADC input is pulled down and reads 0 (FM-15; < 0 = never); default -1 */
+    double wow_invalid_time_s;        /* WOW discrete reads wow_invalid_value, neither air nor ground, from this time (FM-20; < 0 = never); default -1 */
+    double supply_loss_time_s;        /* hydraulic supply lost from this time: the supply pressure decays to the return pressure (FM-28; < 0 = never); default -1 */
+    double supply_reduced_time_s;     /* hydraulic supply pressure falls to supply_reduced_pa from this time (FM-29; < 0 = never); default -1 */
+    double brake_leak_time_s;         /* the brake line leaks to the return from this time; the fluid lost empties the reservoir, then the supply is lost (FM-31; < 0 = never); default -1 */
 } sim_faults_t;
+
+/* Magnitudes, durations and the seed of the fault models of sim_faults_t
+ * (same [faults] section). They matter only while their fault is active.
+ * The random models draw from a PRNG seeded with fault_seed, one stream per
+ * model, so that a run is reproducible and one model's draws do not shift
+ * another's. */
+typedef struct sim_fault_params {
+    int fault_seed;                   /* seed of the random fault models (dropout gaps, spurious pulses); default 1; range 0..999999999 */
+    double main_sensor_dropout_s;     /* length of one dropout of the main-wheel sensor signal; default 0.0005; range 1e-5..1 */
+    double main_sensor_dropout_gap_s; /* mean time with the signal present between two dropouts (exponentially distributed); default 0.05; range 1e-4..100 */
+    double main_sensor_noise_rate_hz; /* mean rate of spurious main-wheel pulses (Poisson); default 2000; range 1..1e6 */
+    double nose_sensor_noise_rate_hz; /* mean rate of spurious nose-wheel pulses (Poisson); default 2000; range 1..1e6 */
+    int wow_invalid_value;            /* the byte the WOW discrete reads while invalid; default 2; range 2..255 */
+    double supply_loss_tau_s;         /* time constant of the supply decay after a loss (accumulator bleed-down; 0 = at once); default 0.5; range 0..60 */
+    double supply_reduced_pa;         /* supply pressure after the reduction (below [hydraulics] supply_pressure_pa); default 1e7; range 0..4e7 */
+    double brake_leak_flow_m3ps;      /* leak flow with the nominal supply pressure across the leak (orifice: flow ~ sqrt of the pressure); default 2e-4; range 1e-7..1e-2 */
+    double brake_leak_fluid_m3;       /* fluid the system can lose through the leak before the pump runs dry; default 0.002; range 1e-5..1 */
+} sim_fault_params_t;
 
 /* Every field of sim_faults_t (fault_onset, the FMEA grid); the static
  * assert in sim.c keeps the list complete. */
@@ -80,7 +106,10 @@ typedef struct sim_faults {
     X(pressure_zero_time_s) X(pressure_stuck_time_s) X(pedal_stuck_time_s)                 \
     X(wow_stuck_air_time_s) X(wow_stuck_ground_time_s) X(valve_stuck_time_s)               \
     X(valve_open_time_s) X(valve_closed_time_s) X(missed_period_time_s)                    \
-    X(unit_reset_time_s) X(inop_stuck_off_time_s)
+    X(unit_reset_time_s) X(inop_stuck_off_time_s) X(main_sensor_dropout_time_s)           \
+    X(main_sensor_noise_time_s) X(nose_sensor_noise_time_s) X(pedal_open_time_s)           \
+    X(wow_invalid_time_s) X(supply_loss_time_s) X(supply_reduced_time_s)                   \
+    X(brake_leak_time_s)
 
 /* One run. Fault and pedal times are run times (s since start) unless noted. */
 typedef struct scenario {
@@ -91,6 +120,7 @@ typedef struct scenario {
     sim_abs_kind_t abs_unit;      /* default SIM_ABS_ON */
     sim_io_t io;
     sim_faults_t faults;
+    sim_fault_params_t fault_params;
     abs_params_t abs;             /* controller parameters; abs.io is filled by sim_run */
 } scenario_t;
 

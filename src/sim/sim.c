@@ -11,8 +11,10 @@
 #include "abs_ideal.h"
 #include "abs_unit.h"
 #include "hwio.h"
+#include "hyd_fault.h"
 #include "metrics.h"
 #include "pedal.h"
+#include "pulse_fault.h"
 #include "range_check.h"
 #include "sys_monitor.h"
 
@@ -28,7 +30,10 @@ typedef struct sim_run_ctx {
     abs_output_t out;
     uint8_t wow;
     double pedal;
-    double valve_cmd_pa;
+    double valve_cmd_pa;  /* the valve's command, after the injected valve faults */
+    double plant_cmd_pa;  /* what the valve can hold the brake at: after the hydraulic faults */
+    hyd_fault_t hyd;
+    pulse_faults_t pulses;
     long steps;
     uint32_t faults_seen;
     long situation_periods[11];
@@ -102,6 +107,7 @@ static int config_ok(const scenario_t *sc, char *why, size_t len)
 {
     const sim_config_t *c = &sc->sim;
     const sim_pedal_t *pd = &sc->pedal;
+    const sim_fault_params_t *fp = &sc->fault_params;
     double us = c->control_period_s * 1e6;
     const named_range_t r[] = {
         {"sim.control_period_s", c->control_period_s, 0.0005, 0.02},
@@ -123,6 +129,17 @@ static int config_ok(const scenario_t *sc, char *why, size_t len)
         {"io.pressure_full_scale_pa", sc->io.pressure_full_scale_pa, 1e6, 6.5e7},
         {"io.wow_stroke_m", sc->io.wow_stroke_m, 0.0, 0.3},
         {"io.abs_switch", (double)sc->io.abs_switch, 0.0, 1.0},
+        {"faults.fault_seed", (double)fp->fault_seed, 0.0, 999999999.0},
+        {"faults.main_sensor_dropout_s", fp->main_sensor_dropout_s, 1e-5, 1.0},
+        {"faults.main_sensor_dropout_gap_s", fp->main_sensor_dropout_gap_s, 1e-4, 100.0},
+        {"faults.main_sensor_noise_rate_hz", fp->main_sensor_noise_rate_hz, 1.0, 1e6},
+        {"faults.nose_sensor_noise_rate_hz", fp->nose_sensor_noise_rate_hz, 1.0, 1e6},
+        {"faults.wow_invalid_value", (double)fp->wow_invalid_value, 2.0, 255.0},
+        {"faults.supply_loss_tau_s", fp->supply_loss_tau_s, 0.0, 60.0},
+        {"faults.supply_reduced_pa", fp->supply_reduced_pa, 0.0,
+         sc->plant.hydraulics.supply_pressure_pa},
+        {"faults.brake_leak_flow_m3ps", fp->brake_leak_flow_m3ps, 1e-7, 1e-2},
+        {"faults.brake_leak_fluid_m3", fp->brake_leak_fluid_m3, 1e-5, 1.0},
     };
     for (size_t i = 0; i < sizeof r / sizeof r[0]; ++i) {
         range_check_t one = {r[i].v, r[i].lo, r[i].hi};
@@ -200,6 +217,8 @@ static void unit_period(sim_run_ctx_t *c)
         return;
     }
     hwio_sample(&c->hw, sc, &c->plant, c->aux.main_stroke_m, c->pedal, t, &fr);
+    pulse_faults_apply(&c->pulses, sc, t, sc->sim.control_period_s, &fr);
+    c->hw.last = fr; /* a stuck count holds what the counter delivered */
     c->wow = fr.weight_on_wheels;
     memset(&c->out, 0, sizeof c->out);
     if (sc->abs_unit == SIM_ABS_ON) {
@@ -225,7 +244,12 @@ static int plant_period(sim_run_ctx_t *c, char *err, size_t len)
 {
     const scenario_t *sc = c->sc;
     double dt = sc->sim.control_period_s / (double)sc->sim.plant_substeps;
-    plant_inputs_t u = {c->valve_cmd_pa, sc->abs_unit == SIM_ABS_IDEAL, 0.0};
+    /* the hydraulic faults act between the valve and the brake, also in a
+     * period the unit missed */
+    const double t = c->plant.time_s;
+    hyd_fault_period(&c->hyd, sc, t, sc->sim.control_period_s, c->plant.brake_pressure_pa);
+    c->plant_cmd_pa = hyd_fault_pressure_pa(&c->hyd, sc, c->valve_cmd_pa, t);
+    plant_inputs_t u = {c->plant_cmd_pa, sc->abs_unit == SIM_ABS_IDEAL, 0.0};
     for (int k = 0; k < sc->sim.plant_substeps; ++k) {
         if (u.torque_mode) {
             u.brake_torque_cmd_nm =
@@ -247,7 +271,7 @@ static int plant_period(sim_run_ctx_t *c, char *err, size_t len)
     const sys_sample_t smp = {c->plant.time_s,       c->plant.xdot_mps,
                               c->plant.main_omega_radps * sc->plant.main_wheel.radius_m,
                               c->aux.main_normal_n,  c->aux.mu_peak_available,
-                              c->pedal,              c->valve_cmd_pa,
+                              c->pedal,              c->plant_cmd_pa,
                               hwio_valve_command_pa(sc, c->out.valve_dac),
                               c->plant.brake_pressure_pa, c->out.situation,
                               c->out.faults,         c->out.antiskid_inop};
@@ -287,6 +311,8 @@ static int setup(sim_run_ctx_t *c, const scenario_t *sc, char *err, size_t len)
         return fail(err, len, SIM_ERR_PLANT, "plant_init failed", plant_error_text(rc));
     }
     hwio_init(&c->hw, &c->plant);
+    hyd_fault_init(&c->hyd, sc);
+    pulse_faults_init(&c->pulses, (uint32_t)sc->fault_params.fault_seed);
     c->first_fault_t = -1.0;
     c->first_inop_t = -1.0;
     sys_monitor_init(&c->sys, sc->abs_unit != SIM_ABS_IDEAL);
