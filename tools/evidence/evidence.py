@@ -80,6 +80,7 @@ class Evidence:
         self.build = pathlib.Path(args.build)
         self.campaign = pathlib.Path(args.campaign)
         self.cflags = args.cflags
+        self.reports = pathlib.Path(args.reports)
         self.open_items = []
         self.gaps = 0
         self.failures = 0
@@ -96,7 +97,7 @@ class Evidence:
         self.scen_tags = sources.scan_scenarios(r)
         # this run's results (build/reports); the fuzz campaign, which make
         # check does not run, falls back to its committed record
-        self.live = pathlib.Path(args.reports).resolve()
+        self.live = self.reports.resolve()
         lv = self.live
         self.goals = results.wp_goals(lv / "proofs")
         self.proof_lines = results.proof_summaries(lv / "proofs")
