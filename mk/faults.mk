@@ -1,14 +1,22 @@
 # mk/faults.mk -- the FMEA fault grid (spec/fmea.md, issue: hazards first).
 #
-#   make faults         every injectable fault (sim_faults_t) x dry, wet, snow
-#                       x onsets 0.5 s and 5 s, closed loop: build/faults/faults.csv
-#   make faults-check   the reduced grid (wet, 5 s: one run per fault, ~2 s)
-#                       against the reviewed outcomes of tools/faults/expected.tsv;
+#   make faults         every injectable fault (sim_faults_t) x dry, damp, wet,
+#                       snow x the four injection phases (before touchdown,
+#                       spin-up, modulation, low speed: events of each runway's
+#                       fault-free run), closed loop: build/faults/faults.csv
+#                       and its results table build/faults/faults.md (in the
+#                       evidence report); a few minutes
+#   make faults-check   the reduced grid (wet x the four phases: four runs per
+#                       fault, about 10 s) against the reviewed outcomes of
+#                       tools/faults/expected.tsv; fails on any difference, a
+#                       missed safe state on a row reviewed as safe included;
 #                       part of make check
 .PHONY: faults faults-check
 faults: $(BIN)
 	@tools/faults/grid.py --out $(BUILD)/faults
+	@tools/faults/table.py --csv $(BUILD)/faults/faults.csv
 
 faults-check: $(BIN)
 	@tools/faults/grid.py --reduced --out $(BUILD)/faults-check --check tools/faults/expected.tsv
+	@tools/faults/table.py --csv $(BUILD)/faults-check/faults.csv
 CHECK_TARGETS += faults-check

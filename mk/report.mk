@@ -3,10 +3,11 @@
 #   make report-check  the same, and fail on any traceability gap, unproved
 #                      goal or failed test
 # Both re-run what the package is drawn from: tests (JUnit XML), proof
-# replay, coverage and the braking campaign (traces for the figures).
+# replay, coverage, the braking campaign (traces for the figures) and the
+# fault grid (its results table, build/faults/faults.md).
 EVIDENCE_DIR := $(LIVE_REPORTS)/evidence
 EVIDENCE     := python3 tools/evidence/evidence.py --out $(EVIDENCE_DIR) --build $(BUILD) --reports $(LIVE_REPORTS) \
-                --campaign $(BUILD)/campaign --cflags "$(CFLAGS)"
+                --campaign $(BUILD)/campaign --faults $(BUILD)/faults/faults.md --cflags "$(CFLAGS)"
 
 .PHONY: report report-check report-inputs report-campaign
 report-campaign: $(BIN)
@@ -19,6 +20,7 @@ report-inputs: $(BIN)
 	-$(MAKE) --no-print-directory proof-replay
 	-$(MAKE) --no-print-directory coverage
 	-$(MAKE) --no-print-directory mcdc
+	-$(MAKE) --no-print-directory faults
 	$(MAKE) --no-print-directory report-campaign
 
 report: report-inputs

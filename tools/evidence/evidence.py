@@ -11,6 +11,7 @@ the exit status is 1 when any requirement has a missing link (a gap) or an
 unproved goal / failed test, so `make report-check` can gate on it.
 """
 import argparse
+import csv
 import datetime
 import html
 import pathlib
@@ -79,6 +80,7 @@ class Evidence:
         self.out = pathlib.Path(args.out)
         self.build = pathlib.Path(args.build)
         self.campaign = pathlib.Path(args.campaign)
+        self.faults_md = pathlib.Path(args.faults)
         self.cflags = args.cflags
         self.reports = pathlib.Path(args.reports)
         self.open_items = []
@@ -379,6 +381,32 @@ class Evidence:
                 parts.append("**%s**\n\n%s\n" % (group, " ".join(cells)))
         return "\n".join(parts)
 
+    def section_faults(self):
+        """The fault grid's results table (tools/faults/table.py, make
+        faults), included as generated with its headings moved one level
+        down; a missing table is a failure of the package."""
+        parts = ["## 8. Fault injection grid\n"]
+        try:
+            text = self.faults_md.read_text(encoding="utf-8")
+        except OSError:
+            self.open_items.append(("faults", "no fault grid table (%s: make faults)" % self.faults_md))
+            self.failures += 1
+            return "\n".join(parts)
+        lines = text.splitlines()
+        if lines and lines[0].startswith("# "):
+            lines = lines[1:]  # the section heading above replaces the page title
+        for line in lines:
+            parts.append("#" + line if line.startswith("#") else line)
+        try:
+            with open(self.faults_md.with_name("faults.csv"), encoding="utf-8", newline="") as fp:
+                missed = sum(1 for r in csv.DictReader(fp) if r["verdict"].startswith("MISSED"))
+        except (OSError, KeyError):
+            missed = 0
+        if missed:
+            self.open_items.append(("faults", "%d grid run(s) miss their safe state (open hazards "
+                                    "of spec/fmea.md, reviewed in tools/faults/expected.tsv)" % missed))
+        return "\n".join(parts)
+
     def section_records(self):
         """The committed records (reports/records.json, make records): each
         one's commit and whether it still describes the sources."""
@@ -388,12 +416,12 @@ class Evidence:
         for name, _commit, state in rows:
             if not state.startswith("current"):
                 self.open_items.append(("record " + name, state))
-        return ("## 8. Committed records\n\nThe reviewed records under `reports/` "
+        return ("## 9. Committed records\n\nThe reviewed records under `reports/` "
                 "(written only by `make records`), the commit each was made at and whether "
                 "its sources are unchanged since.\n\n" + md_table(["record", "commit", "state"], rows))
 
     def section_open(self):
-        parts = ["## 9. Open items\n"]
+        parts = ["## 10. Open items\n"]
         if not self.open_items:
             parts.append("None.")
         else:
@@ -415,6 +443,7 @@ class Evidence:
             self.section_tests(), "",
             self.section_fuzz(), "",
             self.section_braking(), "",
+            self.section_faults(), "",
             self.section_records(), "",
         ]
         body.append(self.section_open())
@@ -440,6 +469,8 @@ def main(argv):
     ap.add_argument("--reports", default="build/reports")
     ap.add_argument("--build", default="build")
     ap.add_argument("--campaign", default="build/campaign")
+    ap.add_argument("--faults", default="build/faults/faults.md",
+                    help="the fault grid's results table (tools/faults/table.py)")
     ap.add_argument("--cflags", default="")
     ap.add_argument("--check", action="store_true")
     args = ap.parse_args(argv)
