@@ -194,7 +194,8 @@ static int check_cross_fields(const check_ctx_t *c, const scenario_file_t *f)
         return bad(c, "runway", "patch_mu_max", "must be below mu_max (a low-friction patch)");
     }
     /* a reduction that does not reduce would be a silent no-fault run */
-    if (!(sc->fault_params.supply_reduced_pa < sc->plant.hydraulics.supply_pressure_pa)) {
+    if (sc->faults.supply_reduced_time_s >= 0.0 &&
+        !(sc->fault_params.supply_reduced_pa < sc->plant.hydraulics.supply_pressure_pa)) {
         return bad(c, "faults", "supply_reduced_pa",
                    "must be below [hydraulics] supply_pressure_pa (a reduced supply)");
     }

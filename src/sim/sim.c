@@ -136,8 +136,9 @@ static int config_ok(const scenario_t *sc, char *why, size_t len)
         {"faults.nose_sensor_noise_rate_hz", fp->nose_sensor_noise_rate_hz, 1.0, 1e6},
         {"faults.wow_invalid_value", (double)fp->wow_invalid_value, 2.0, 255.0},
         {"faults.supply_loss_tau_s", fp->supply_loss_tau_s, 0.0, 60.0},
+        /* below the configured supply while the reduction is injected */
         {"faults.supply_reduced_pa", fp->supply_reduced_pa, 0.0,
-         sc->plant.hydraulics.supply_pressure_pa},
+         sc->faults.supply_reduced_time_s >= 0.0 ? sc->plant.hydraulics.supply_pressure_pa : 4e7},
         {"faults.brake_leak_flow_m3ps", fp->brake_leak_flow_m3ps, 1e-7, 1e-2},
         {"faults.brake_leak_fluid_m3", fp->brake_leak_fluid_m3, 1e-5, 1.0},
     };
