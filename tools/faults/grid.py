@@ -215,20 +215,22 @@ def main():
         d = os.path.join(args.out, "nofault_runs", f"{rw}_nofault")
         free[rw] = read_summary(d)
         onsets[rw] = phase_onsets(free[rw], read_trace(d), pedal_fraction(BASES[rw]))
+    # one campaign per runway: a campaign takes at most 256 scenario files
     runs = []
     for rw in runways:
+        os.makedirs(os.path.join(scen, rw))
         for fault, fm in faults:
             for ph in PHASES:
                 name = f"{rw}_{fault[:-len('_time_s')]}_{ph}"
-                write_scenario(os.path.join(scen, name + ".ini"), BASES[rw], name, fault,
+                write_scenario(os.path.join(scen, rw, name + ".ini"), BASES[rw], name, fault,
                                onsets[rw][ph])
                 runs.append((rw, fault, fm, ph, name))
-    campaign(scen, os.path.join(args.out, "runs"), args.jobs)
+        campaign(os.path.join(scen, rw), os.path.join(args.out, "runs", rw), args.jobs)
 
     rows = []
     for rw, fault, fm, ph, name in runs:
         base = free[rw]
-        s = read_summary(os.path.join(args.out, "runs", name))
+        s = read_summary(os.path.join(args.out, "runs", rw, name))
         a = s["annunciation"]
         stopped = bool(s["stopped"])
         ratio = s["stop_distance_m"] / base["stop_distance_m"] if stopped else None
@@ -239,7 +241,8 @@ def main():
         # runs the reservoir dry): measured on the run's trace
         loss_latency = a["latency_s"]
         if ann and ("SYS-02" in viol or not stopped):
-            t_loss = loss_start_s(read_trace(os.path.join(args.out, "runs", name), LOSS_COLUMNS))
+            t_loss = loss_start_s(read_trace(os.path.join(args.out, "runs", rw, name),
+                                             LOSS_COLUMNS))
             if t_loss is not None:
                 loss_latency = max(0.0, a["fault_onset_time_s"] + a["latency_s"] - t_loss)
         rows.append({"fault": fault[:-len("_time_s")], "fmea": fm, "runway": rw, "phase": ph,
