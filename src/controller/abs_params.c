@@ -7,7 +7,10 @@
 void abs_params_default(abs_params_t *p, const abs_io_config_t *io)
 {
     /* The thresholds are physical (mm/s, mm/s^2, kPa/s, ms); abs_init
-     * derives their per-period and per-count forms from io. */
-    p->io = *io;
+     * derives their per-period and per-count forms from io. io is stored
+     * last: its equality is then the last store's, with no frame argument
+     * over one store per table row (stored first, it timed out once the
+     * table had grown to 34 rows). */
     ABS_PARAM_TABLE(ABS_PARAM_SET_DEFAULT)
+    p->io = *io;
 }

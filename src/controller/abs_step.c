@@ -630,6 +630,96 @@ static void estimate_reference(const abs_state_t *s, const abs_inputs_t *v, abs_
     d->ref_mmps = reference_speed(s->ref_mmps, ramp, d->wheel_mmps, d->nose_mmps, nose_ok);
 }
 
+/* SR-15: the wheel has read spin-up speed since weight on wheels (a valid
+ * reading); a sensor dead from touchdown never has. */
+/*@ requires \valid_read(s) && \valid_read(p) && \valid_read(v);
+    requires s->wheel_seen <= 1 && v->wow <= 1 && v->wheel_valid <= 1;
+    requires 0 <= wheel <= ABS_SPEED_MAX && p->spinup_speed_mmps <= 60000;
+    assigns \nothing;
+    ensures \result <= 1;
+    ensures SR_15_seen_rule: \result ==
+              abs_wheel_seen(v->wow, s->wheel_seen, v->wheel_valid, wheel, p->spinup_speed_mmps);
+*/
+static uint8_t wheel_seen_next(const abs_state_t *s, const abs_params_t *p, const abs_inputs_t *v,
+                               int32_t wheel)
+{
+    return (v->wow == 1u && (s->wheel_seen == 1u ||
+            (v->wheel_valid == 1u && wheel >= (int32_t)p->spinup_speed_mmps))) ? 1u : 0u;
+}
+
+/* SR-15: the locked reading began with a fall faster than a brake can stop
+ * a wheel (a drop-out); the mark stays while the reading stays locked. */
+/*@ requires \valid_read(s) && \valid_read(p) && \valid_read(v) && \valid_read(d);
+    requires s->wheel_drop <= 1 && v->wow <= 1 && v->armed <= 1 && v->wheel_valid <= 1;
+    requires p->lock_enter_ratio_q10 <= 1024 && p->low_speed_mmps <= 30000 &&
+             p->wheel_dropout_mmps2 <= 5000000;
+    requires 0 <= d->wheel_mmps <= ABS_SPEED_MAX && 0 <= d->ref_mmps <= ABS_SPEED_MAX;
+    assigns \nothing;
+    ensures \result <= 1;
+    ensures SR_15_drop_rule: \result ==
+              abs_wheel_drop(abs_wheel_reads_locked(v->wow, v->armed, v->wheel_valid, d->ref_mmps,
+                                                    d->wheel_mmps, p->low_speed_mmps,
+                                                    p->lock_enter_ratio_q10),
+                             s->wheel_drop, d->decel_mmps2, p->wheel_dropout_mmps2);
+*/
+static uint8_t wheel_drop_next(const abs_state_t *s, const abs_params_t *p, const abs_inputs_t *v,
+                               const abs_decision_t *d)
+{
+    /* unsigned: 1024 x (2^21 - 1) and 922 x (2^21 - 1) fit 32 bits */
+    const uint32_t wheel_q10 = (uint32_t)d->wheel_mmps * 1024u;
+    const uint32_t ref = (uint32_t)d->ref_mmps;
+    const uint8_t reads_locked =
+        (v->wow == 1u && v->armed == 1u && v->wheel_valid == 1u && ref >= p->low_speed_mmps &&
+         wheel_q10 < (uint32_t)p->lock_enter_ratio_q10 * ref) ? 1u : 0u;
+    return (reads_locked != 0u && (s->wheel_drop == 1u ||
+            d->decel_mmps2 >= (int32_t)p->wheel_dropout_mmps2)) ? 1u : 0u;
+}
+
+/* SR-15: the period count of implausible readings (saturating), with the
+ * period's drop-out mark and spin-up latch. */
+/*@ requires \valid_read(s) && \valid_read(p) && \valid_read(v) && \valid_read(d);
+    requires 1 <= s->wheel_dead_periods <= 20000 && s->wheel_bad <= s->wheel_dead_periods;
+    requires s->wheel_drop_mmps <= ABS_SPEED_MAX && drop <= 1 && seen <= 1;
+    requires p->lock_enter_ratio_q10 <= 1024 && p->wheel_over_ratio_q10 <= 2048;
+    requires p->low_speed_mmps <= 30000;
+    requires 0 <= d->wheel_mmps <= ABS_SPEED_MAX && 0 <= d->nose_mmps <= ABS_SPEED_MAX;
+    requires 0 <= d->ref_mmps <= ABS_SPEED_MAX && d->nose_dead <= 1;
+    requires v->wow <= 1 && v->armed <= 1 && v->wheel_valid <= 1 && v->nose_valid <= 1;
+    assigns \nothing;
+    ensures \result <= s->wheel_dead_periods;
+    ensures SR_15_count_rule: \result ==
+              (abs_wheel_implausible(v->wow, v->armed, v->wheel_valid,
+                                     abs_nose_usable(v->nose_valid, d->nose_dead), d->ref_mmps,
+                                     d->wheel_mmps, d->nose_mmps, p->low_speed_mmps,
+                                     p->lock_enter_ratio_q10, p->wheel_over_ratio_q10,
+                                     drop, seen, s->wheel_drop_mmps) == 1
+                 ? (s->wheel_bad < s->wheel_dead_periods ? s->wheel_bad + 1 : s->wheel_bad) : 0);
+*/
+static uint16_t wheel_bad_next(const abs_state_t *s, const abs_params_t *p, const abs_inputs_t *v,
+                               const abs_decision_t *d, uint8_t drop, uint8_t seen)
+{
+    /* unsigned: 2048 x (2^21 - 1) needs all 32 bits */
+    const uint32_t wheel_q10 = (uint32_t)d->wheel_mmps * 1024u;
+    const uint32_t ref = (uint32_t)d->ref_mmps;
+    const uint32_t nose = (uint32_t)d->nose_mmps;
+    const uint8_t nose_ok = (v->nose_valid != 0u && d->nose_dead == 0u) ? 1u : 0u;
+    const uint8_t in_charge = (v->wow == 1u && v->armed == 1u && v->wheel_valid == 1u &&
+                               ref >= p->low_speed_mmps) ? 1u : 0u;
+    const uint8_t reads_locked =
+        (in_charge != 0u && wheel_q10 < (uint32_t)p->lock_enter_ratio_q10 * ref) ? 1u : 0u;
+    const uint8_t reads_fast =
+        (nose_ok != 0u && nose >= p->low_speed_mmps &&
+         wheel_q10 > (uint32_t)p->wheel_over_ratio_q10 * nose) ? 1u : 0u;
+    /* a locked reading that a wheel stopped on a low-friction section could give is not counted */
+    const uint8_t sensor_like =
+        (drop != 0u || seen == 0u || ref < s->wheel_drop_mmps) ? 1u : 0u;
+    uint16_t bad = 0u;
+    if (in_charge != 0u && ((reads_locked != 0u && sensor_like != 0u) || reads_fast != 0u)) {
+        bad = (s->wheel_bad < s->wheel_dead_periods) ? (uint16_t)(s->wheel_bad + 1u) : s->wheel_bad;
+    }
+    return bad;
+}
+
 /* SR-15: "a wheel sensor that reads what no wheel can do is declared
  * failed". A dead transducer reads 0, which is also what a locked wheel
  * reads. The unit releases a locked wheel (3E), and a released wheel spins
@@ -702,34 +792,9 @@ static void estimate_reference(const abs_state_t *s, const abs_inputs_t *v, abs_
 static void wheel_monitor(const abs_state_t *s, const abs_params_t *p, const abs_inputs_t *v,
                           abs_decision_t *d)
 {
-    /* unsigned: 2048 x (2^21 - 1) needs all 32 bits */
-    const uint32_t wheel_q10 = (uint32_t)d->wheel_mmps * 1024u;
-    const uint32_t ref = (uint32_t)d->ref_mmps;
-    const uint32_t nose = (uint32_t)d->nose_mmps;
-    const uint8_t nose_ok = (v->nose_valid != 0u && d->nose_dead == 0u) ? 1u : 0u;
-    const uint8_t in_charge = (v->wow == 1u && v->armed == 1u && v->wheel_valid == 1u &&
-                               ref >= p->low_speed_mmps) ? 1u : 0u;
-    const uint8_t reads_locked =
-        (in_charge != 0u && wheel_q10 < (uint32_t)p->lock_enter_ratio_q10 * ref) ? 1u : 0u;
-    const uint8_t reads_fast =
-        (nose_ok != 0u && nose >= p->low_speed_mmps &&
-         wheel_q10 > (uint32_t)p->wheel_over_ratio_q10 * nose) ? 1u : 0u;
-    const uint8_t seen = (v->wow == 1u && (s->wheel_seen == 1u ||
-                          (v->wheel_valid == 1u && d->wheel_mmps >= (int32_t)p->spinup_speed_mmps)))
-                             ? 1u : 0u;
-    const uint8_t drop = (reads_locked != 0u && (s->wheel_drop == 1u ||
-                          d->decel_mmps2 >= (int32_t)p->wheel_dropout_mmps2)) ? 1u : 0u;
-    /*@ assert locked_rule: reads_locked ==
-          abs_wheel_reads_locked(v->wow, v->armed, v->wheel_valid, d->ref_mmps, d->wheel_mmps,
-                                 p->low_speed_mmps, p->lock_enter_ratio_q10); */
-    //@ assert drop_rule: drop == abs_wheel_drop(reads_locked, s->wheel_drop, d->decel_mmps2, p->wheel_dropout_mmps2);
-    /* a locked reading that a wheel stopped on a low-friction section could give is not counted */
-    const uint8_t sensor_like =
-        (drop != 0u || seen == 0u || ref < s->wheel_drop_mmps) ? 1u : 0u;
-    uint16_t bad = 0u;
-    if (in_charge != 0u && ((reads_locked != 0u && sensor_like != 0u) || reads_fast != 0u)) {
-        bad = (s->wheel_bad < s->wheel_dead_periods) ? (uint16_t)(s->wheel_bad + 1u) : s->wheel_bad;
-    }
+    const uint8_t seen = wheel_seen_next(s, p, v, d->wheel_mmps);
+    const uint8_t drop = wheel_drop_next(s, p, v, d);
+    const uint16_t bad = wheel_bad_next(s, p, v, d, drop, seen);
     uint16_t same = 0u;
     if (v->wow == 1u && v->wheel_valid == 1u && d->wheel_pulses != 0u &&
         (int32_t)d->wheel_pulses == (int32_t)s->wheel_ring[s->head]) {
