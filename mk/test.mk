@@ -5,7 +5,8 @@ UNIT_TEST_SRCS := $(wildcard tests/unit/test_*.c)
 SCEN_TEST_SRCS := $(wildcard tests/scenario/test_*.c)
 TEST_SUPPORT   := $(wildcard tests/support/*.c)
 TEST_BINS      := $(patsubst tests/%.c,$(BUILD)/tests/%,$(UNIT_TEST_SRCS) $(SCEN_TEST_SRCS))
-TEST_LDLIBS    := -lcmocka $(LDLIBS)
+# -lz: the HIL codec tests check its CRC-32 against zlib's crc32()
+TEST_LDLIBS    := -lcmocka $(LDLIBS) -lz
 
 $(BUILD)/tests/%: tests/%.c $(TEST_SUPPORT) $(LIB) | $(BUILD)/.bootstrapped
 	@mkdir -p $(dir $@)
