@@ -43,6 +43,9 @@ typedef struct sim_run_ctx {
     double annunciated_t; /* first fault or inop at or after the fault onset */
     int missed_done;      /* the injected missed period (FM-35) has happened */
     int reset_done;       /* the injected unit reset (FM-36) has happened */
+    const sim_unit_ops_t *ext; /* external unit, or NULL for the linked controller */
+    sim_unit_view_t view;      /* the external unit's view after the last period */
+    uint32_t period;           /* control periods begun, the index sent to an external unit */
 } sim_run_ctx_t;
 
 #define SIM_FAULT_INDEX(f) SIM_FAULT_INDEX_##f,
@@ -190,7 +193,14 @@ static void fill_row(const sim_run_ctx_t *c, sim_trace_row_t *r)
     r->decel_flag = 0u;
     r->slip_flag = 0u;
     r->modulating = 0u;
-    if (c->sc->abs_unit == SIM_ABS_ON) {
+    if (c->ext != NULL) {
+        const sim_unit_view_t *v = &c->view;
+        r->unit_decel_mps2 = (double)v->decel_mmps2 * 1e-3;
+        r->unit_slip = (double)abs_slip_q10(v->ref_mmps, v->wheel_mmps) / 1024.0;
+        r->decel_flag = v->decel_flag;
+        r->slip_flag = v->slip_flag;
+        r->modulating = v->modulating;
+    } else if (c->sc->abs_unit == SIM_ABS_ON) {
         const abs_state_t *u = &c->unit;
         r->unit_decel_mps2 = (double)u->decel_mmps2 * 1e-3;
         /* the slip the unit's hysteresis saw (Q10), as a fraction */
@@ -205,24 +215,39 @@ static void fill_row(const sim_run_ctx_t *c, sim_trace_row_t *r)
  * valve faults: a missed period (the unit does not run: the valve keeps its
  * command and the next frame counts two periods of pulses), a reset, a
  * stuck valve, an annunciation discrete stuck off. */
-static void unit_period(sim_run_ctx_t *c)
+static int unit_period(sim_run_ctx_t *c, char *err, size_t len)
 {
     const scenario_t *sc = c->sc;
     const sim_faults_t *f = &sc->faults;
     abs_frame_t fr;
     double t = c->plant.time_s;
+    const uint32_t period = c->period++;
     c->pedal = pedal_fraction_at(&sc->pedal, t, c->plant.main_touchdown_time_s);
     if (!c->missed_done && hwio_fault_active(f->missed_period_time_s, t)) {
         c->missed_done = 1;
         note_annunciation(c, t);
-        return;
+        return SIM_OK;
     }
     hwio_sample(&c->hw, sc, &c->plant, c->aux.main_stroke_m, c->pedal, t, &fr);
     pulse_faults_apply(&c->pulses, sc, t, sc->sim.control_period_s, &fr);
     c->hw.last = fr; /* a stuck count holds what the counter delivered */
     c->wow = fr.weight_on_wheels;
     memset(&c->out, 0, sizeof c->out);
-    if (sc->abs_unit == SIM_ABS_ON) {
+    if (c->ext != NULL) {
+        char why[200];
+        if (!c->reset_done && hwio_fault_active(f->unit_reset_time_s, t)) {
+            c->reset_done = 1;
+            if (c->ext->reset(c->ext->ctx, period, why, sizeof why) != 0) {
+                return fail(err, len, SIM_ERR_UNIT, "external unit failed at reset", why);
+            }
+        }
+        if (c->ext->step(c->ext->ctx, period, &fr, &c->out, &c->view, why, sizeof why) != 0) {
+            char at[300];
+            (void)snprintf(at, sizeof at, "%s (control period %lu, t = %.4f s)", why,
+                           (unsigned long)period, t);
+            return fail(err, len, SIM_ERR_UNIT, "external unit failed", at);
+        }
+    } else if (sc->abs_unit == SIM_ABS_ON) {
         if (!c->reset_done && hwio_fault_active(f->unit_reset_time_s, t)) {
             c->reset_done = 1;
             (void)abs_init(&c->unit, &c->abs); /* accepted at setup: the same parameters */
@@ -238,6 +263,7 @@ static void unit_period(sim_run_ctx_t *c)
     c->valve_cmd_pa = hwio_valve_effective_pa(sc, hwio_valve_command_pa(sc, c->out.valve_dac),
                                               c->valve_cmd_pa, t);
     note_annunciation(c, t);
+    return SIM_OK;
 }
 
 /* plant_substeps plant steps over one control period. */
@@ -287,10 +313,12 @@ static int nominal_run(const scenario_t *sc)
     return sc->abs_unit == SIM_ABS_ON && sc->io.abs_switch && fault_onset(&sc->faults) < 0.0;
 }
 
-static int setup(sim_run_ctx_t *c, const scenario_t *sc, char *err, size_t len)
+static int setup(sim_run_ctx_t *c, const scenario_t *sc, const sim_unit_ops_t *ext, char *err,
+                 size_t len)
 {
     memset(c, 0, sizeof *c);
     c->sc = sc;
+    c->ext = ext;
     char why[128];
     if (!config_ok(sc, why, sizeof why)) {
         return fail(err, len, SIM_ERR_CONFIG, "invalid run configuration", why);
@@ -300,7 +328,16 @@ static int setup(sim_run_ctx_t *c, const scenario_t *sc, char *err, size_t len)
         return fail(err, len, SIM_ERR_CONFIG,
                     "I/O configuration does not fit the controller boundary", NULL);
     }
-    if (sc->abs_unit == SIM_ABS_ON) {
+    if (ext != NULL && sc->abs_unit != SIM_ABS_ON) {
+        return fail(err, len, SIM_ERR_CONFIG, "an external unit needs abs_unit = on semantics",
+                    NULL);
+    }
+    if (ext != NULL) {
+        char unit_why[200];
+        if (ext->init(ext->ctx, &c->abs, unit_why, sizeof unit_why) != 0) {
+            return fail(err, len, SIM_ERR_UNIT, "external unit refused the run", unit_why);
+        }
+    } else if (sc->abs_unit == SIM_ABS_ON) {
         int rc = abs_init(&c->unit, &c->abs);
         if (rc != 0) {
             return fail(err, len, SIM_ERR_ABS_PARAM, "abs_init refused the parameters",
@@ -363,12 +400,13 @@ static void summarise(const sim_run_ctx_t *c, int stopped, double stop_x, double
     out->plant_steps = c->steps;
 }
 
-int sim_run_single(const scenario_t *sc, sim_trace_fn on_row, void *ctx, sim_summary_t *out,
-                   char *err, size_t err_len)
+int sim_run_single_with_unit(const scenario_t *sc, const sim_unit_ops_t *unit,
+                             sim_trace_fn on_row, void *ctx, sim_summary_t *out, char *err,
+                             size_t err_len)
 {
     sim_run_ctx_t c; /* zeroed by setup */
     memset(out, 0, sizeof *out);
-    int rc = setup(&c, sc, err, err_len);
+    int rc = setup(&c, sc, unit, err, err_len);
     if (rc != SIM_OK) {
         return rc;
     }
@@ -382,7 +420,10 @@ int sim_run_single(const scenario_t *sc, sim_trace_fn on_row, void *ctx, sim_sum
         double x0 = c.plant.x_m;
         double v0 = c.plant.xdot_mps;
         double t0 = c.plant.time_s;
-        unit_period(&c);
+        rc = unit_period(&c, err, err_len);
+        if (rc != SIM_OK) {
+            break;
+        }
         rc = plant_period(&c, err, err_len);
         if (rc != SIM_OK) {
             break;
@@ -424,10 +465,22 @@ int sim_run_single(const scenario_t *sc, sim_trace_fn on_row, void *ctx, sim_sum
     return rc;
 }
 
+int sim_run_single(const scenario_t *sc, sim_trace_fn on_row, void *ctx, sim_summary_t *out,
+                   char *err, size_t err_len)
+{
+    return sim_run_single_with_unit(sc, NULL, on_row, ctx, out, err, err_len);
+}
+
 int sim_run(const scenario_t *sc, sim_trace_fn on_row, void *ctx, sim_summary_t *out,
             char *err, size_t err_len)
 {
-    int rc = sim_run_single(sc, on_row, ctx, out, err, err_len);
+    return sim_run_with_unit(sc, NULL, on_row, ctx, out, err, err_len);
+}
+
+int sim_run_with_unit(const scenario_t *sc, const sim_unit_ops_t *unit, sim_trace_fn on_row,
+                      void *ctx, sim_summary_t *out, char *err, size_t err_len)
+{
+    int rc = sim_run_single_with_unit(sc, unit, on_row, ctx, out, err, err_len);
     if (rc != SIM_OK || sc->abs_unit == SIM_ABS_IDEAL) {
         return rc;
     }

@@ -14,6 +14,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "abs_frame.h"
 #include "scenario.h"
 
 /* Error codes of sim_run (0 = ok). */
@@ -22,6 +23,7 @@
 #define SIM_ERR_PLANT 2     /* plant parameters or initial conditions refused, or a plant step failed */
 #define SIM_ERR_ABS_PARAM 3 /* abs_init refused the controller parameters */
 #define SIM_ERR_TRACE 4     /* the trace callback returned nonzero */
+#define SIM_ERR_UNIT 5      /* an external unit failed (protocol, transport, timeout) */
 
 /* One trace row (state at the end of a control period). */
 typedef struct sim_trace_row {
@@ -114,6 +116,35 @@ typedef struct sim_summary {
     long plant_steps;              /* plant steps integrated (this run only) */
 } sim_summary_t;
 
+/* The unit's own view after a period (the trace columns unit_decel_mps2,
+ * unit_slip, decel_flag, slip_flag, modulating), as an external unit
+ * reports it. */
+typedef struct sim_unit_view {
+    int32_t decel_mmps2;
+    int32_t ref_mmps;
+    int32_t wheel_mmps;
+    uint8_t decel_flag;
+    uint8_t slip_flag;
+    uint8_t modulating;
+} sim_unit_view_t;
+
+/* A unit outside the simulator (abs_unit = external), called in lock-step
+ * in place of abs_init/abs_step: the simulator knows it only by these
+ * functions, so it needs nothing of the transport (src/io implements them).
+ * Each returns 0, or nonzero with a message in err: the run then ends with
+ * SIM_ERR_UNIT. */
+typedef struct sim_unit_ops {
+    void *ctx;
+    /* abs_init with *p (its io filled from the scenario) */
+    int (*init)(void *ctx, const abs_params_t *p, char *err, size_t err_len);
+    /* abs_step for control period `period` (0-based; a period the unit
+     * misses, FM-35, is skipped) */
+    int (*step)(void *ctx, uint32_t period, const abs_frame_t *in, abs_output_t *out,
+                sim_unit_view_t *view, char *err, size_t err_len);
+    /* abs_init again with the same parameters (FM-36) */
+    int (*reset)(void *ctx, uint32_t period, char *err, size_t err_len);
+} sim_unit_ops_t;
+
 /* Run *sc. on_row may be NULL. On error returns a SIM_ERR_* code and writes a
  * message into err (if err_len > 0); *out is filled as far as the run got. */
 int sim_run(const scenario_t *sc, sim_trace_fn on_row, void *ctx, sim_summary_t *out,
@@ -123,5 +154,14 @@ int sim_run(const scenario_t *sc, sim_trace_fn on_row, void *ctx, sim_summary_t 
  * set to NAN unless the unit is ideal). For benchmarks and the campaign. */
 int sim_run_single(const scenario_t *sc, sim_trace_fn on_row, void *ctx, sim_summary_t *out,
                    char *err, size_t err_len);
+
+/* sim_run / sim_run_single with the unit behind *unit instead of the
+ * linked controller (sc->abs_unit must be SIM_ABS_ON; unit == NULL is
+ * sim_run). The ideal reference run does not use the unit. */
+int sim_run_with_unit(const scenario_t *sc, const sim_unit_ops_t *unit, sim_trace_fn on_row,
+                      void *ctx, sim_summary_t *out, char *err, size_t err_len);
+int sim_run_single_with_unit(const scenario_t *sc, const sim_unit_ops_t *unit,
+                             sim_trace_fn on_row, void *ctx, sim_summary_t *out, char *err,
+                             size_t err_len);
 
 #endif /* SKIDPROOF_SIM_H */
