@@ -28,6 +28,13 @@ void cli_print_help(void)
         "    --resume                        skip runs the manifest lists as complete\n"
         "                                    for an unchanged scenario file\n"
         "  keys                              print the scenario key reference (Markdown)\n"
+        "  unit --listen unix:PATH|tcp:HOST:PORT\n"
+        "                                    serve the controller as a unit of its own\n"
+        "                                    (docs/protocol.md) for abs_unit = external\n"
+        "    --params SCENARIO.ini           the unit's parameters: that file's [abs]\n"
+        "                                    (default: the built-in defaults)\n"
+        "    --sessions N                    exit after N runs (default: until SIGTERM)\n"
+        "    --timeout-us T                  close a session silent for T us (default 10 s)\n"
         "  --help, -h                        this text\n"
         "  --version                         print the version\n"
         "\n"
@@ -109,6 +116,9 @@ int main(int argc, char **argv)
     }
     if (strcmp(cmd, "campaign") == 0) {
         return cli_cmd_campaign(argc - 1, argv + 1);
+    }
+    if (strcmp(cmd, "unit") == 0) {
+        return cli_cmd_unit(argc - 1, argv + 1);
     }
     if (strcmp(cmd, "keys") == 0) {
         return cli_cmd_keys(argc - 1, argv + 1);

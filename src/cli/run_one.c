@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "hil_client.h"
 #include "out_file.h"
 #include "summary_json.h"
 #include "trace_csv.h"
@@ -16,6 +17,27 @@ static int sim_failed(run_result_t *r, int rc, const char *name, const char *msg
     cli_set_msg(r->err, sizeof r->err, "%s: simulation failed (code %d): %s", name, rc, msg);
     r->status = CLI_EXIT_SIM;
     return r->status;
+}
+
+/* sim_run with the scenario's unit: linked, or external (abs_unit =
+ * external) through a connection that lives for this run only. */
+static int run_sim(const scenario_file_t *f, sim_trace_fn on_row, void *ctx, sim_summary_t *out,
+                   char *msg, size_t len)
+{
+    if (!f->external.enabled) {
+        return sim_run(&f->sc, on_row, ctx, out, msg, len);
+    }
+    static hil_client_t client; /* one run at a time per process */
+    sim_unit_ops_t ops;
+    char why[RUN_ERR_MAX];
+    memset(out, 0, sizeof *out);
+    if (hil_client_open(&client, &f->external, &ops, why, sizeof why) != 0) {
+        cli_set_msg(msg, len, "external unit: %s", why);
+        return SIM_ERR_UNIT;
+    }
+    int rc = sim_run_with_unit(&f->sc, &ops, on_row, ctx, out, msg, len);
+    hil_client_close(&client);
+    return rc;
 }
 
 /* Drop the temporaries, and the run's directory if this run created it
@@ -43,7 +65,7 @@ int run_one(const scenario_file_t *f, const char *source_path, const char *out_d
     char msg[RUN_ERR_MAX];
     memset(r, 0, sizeof *r);
     if (out_dir == NULL) {
-        int rc = sim_run(&f->sc, NULL, NULL, &r->summary, msg, sizeof msg);
+        int rc = run_sim(f, NULL, NULL, &r->summary, msg, sizeof msg);
         return rc != SIM_OK ? sim_failed(r, rc, f->name, msg) : CLI_EXIT_OK;
     }
     out_set_t set;
@@ -60,7 +82,7 @@ int run_one(const scenario_file_t *f, const char *source_path, const char *out_d
     if (trace_csv_header(trace) != 0) {
         return output_failed(r, &set, out_dir, created_dir, "trace.csv: write error");
     }
-    int rc = sim_run(&f->sc, trace_csv_on_row, trace, &r->summary, msg, sizeof msg);
+    int rc = run_sim(f, trace_csv_on_row, trace, &r->summary, msg, sizeof msg);
     if (rc == SIM_ERR_TRACE) {
         char where[RUN_ERR_MAX];
         cli_set_msg(where, sizeof where, "%s/trace.csv: write error", out_dir);

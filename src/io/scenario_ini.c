@@ -14,6 +14,7 @@ void scenario_file_default(scenario_file_t *f)
 {
     memset(f, 0, sizeof *f);
     scenario_default(&f->sc);
+    hil_external_default(&f->external);
 }
 
 int scenario_group_from_name(const char *name, char *group, size_t len)
@@ -239,11 +240,28 @@ static int fill_labels(const char *path, scenario_file_t *f, char *err, size_t e
     return 0;
 }
 
+/* abs_unit = external: the controller of abs_unit = on, behind [external]. */
+static int resolve_external(const check_ctx_t *c, scenario_file_t *f)
+{
+    if ((int)f->sc.abs_unit == SCENARIO_ABS_EXTERNAL) {
+        if (f->external.address[0] == '\0') {
+            return bad(c, "external", "address",
+                       "required with abs_unit = external (socket path or IPv4-address:port)");
+        }
+        f->external.enabled = 1;
+        f->sc.abs_unit = SIM_ABS_ON;
+    } else if (f->external.keys_seen) {
+        return bad(c, "scenario", "abs_unit", "must be external when an [external] section is given");
+    }
+    return 0;
+}
+
 int scenario_file_load(const char *path, scenario_file_t *f, char *err, size_t err_len)
 {
     static ini_seen_t seen; /* large; the loader is not re-entrant anyway (inih globals) */
     scenario_file_default(f);
-    const ini_delegate_t delegates[] = {{"abs", abs_delegate, &f->sc.abs}};
+    const ini_delegate_t delegates[] = {{"abs", abs_delegate, &f->sc.abs},
+                                        {"external", hil_external_set, &f->external}};
     const ini_schema_t schema = {
         .keys = scenario_keys,
         .key_count = scenario_key_count,
@@ -258,6 +276,9 @@ int scenario_file_load(const char *path, scenario_file_t *f, char *err, size_t e
         return -1;
     }
     const check_ctx_t c = {path, &seen, err, err_len};
+    if (resolve_external(&c, f) != 0) {
+        return -1;
+    }
     return check_cross_fields(&c, f);
 }
 

@@ -11,11 +11,16 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "hil_external.h"
 #include "key_table.h"
 #include "scenario.h"
 
 #define SCENARIO_NAME_MAX 64
 #define SCENARIO_TEXT_MAX 160
+/* abs_unit = external as the key table stores it; the loader turns it into
+ * SIM_ABS_ON with external.enabled set (the same controller, run by a unit
+ * behind the HIL protocol), so the simulator never sees this value. */
+#define SCENARIO_ABS_EXTERNAL 3
 
 /* A scenario as written in a file: the simulation input plus the labels
  * the campaign reports with. */
@@ -24,6 +29,7 @@ typedef struct scenario_file {
     char name[SCENARIO_NAME_MAX];         /* [scenario] name; default: file basename */
     char group[SCENARIO_NAME_MAX];        /* [scenario] group; default: name without _off/_ideal/_on */
     char description[SCENARIO_TEXT_MAX];  /* [scenario] description; default empty */
+    hil_external_t external;              /* [external]: the unit of abs_unit = external */
 } scenario_file_t;
 
 extern const key_desc_t scenario_keys[];

@@ -30,6 +30,7 @@ static const key_enum_t abs_unit_names[] = {
     {"off", SIM_ABS_OFF},
     {"ideal", SIM_ABS_IDEAL},
     {"on", SIM_ABS_ON},
+    {"external", SCENARIO_ABS_EXTERNAL},
 };
 
 static const key_enum_t mu_model_names[] = {
@@ -111,7 +112,8 @@ const key_desc_t scenario_keys[] = {
       .offset = offsetof(scenario_file_t, sc.abs_unit), .unit = "-", .enums = abs_unit_names,
       .enum_count = sizeof abs_unit_names / sizeof abs_unit_names[0],
       .description = "unit behind the controller boundary: off (pedal straight to the valve), "
-                     "ideal (oracle at the friction peak), on (the verified controller)" },
+                     "ideal (oracle at the friction peak), on (the verified controller), external (the same "
+                     "controller as a unit of its own behind docs/protocol.md, [external] section)" },
     { .section = "runway", .key = "mu_model", .type = KEY_ENUM,
       .offset = offsetof(scenario_file_t, sc.plant.friction.model), .unit = "-",
       .enums = mu_model_names, .enum_count = sizeof mu_model_names / sizeof mu_model_names[0],
