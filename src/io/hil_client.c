@@ -120,21 +120,27 @@ static int client_step(void *ctx, uint32_t period, const abs_frame_t *in, abs_ou
     return 0;
 }
 
+void hil_client_attach(hil_client_t *c, int fd, int64_t timeout_us, sim_unit_ops_t *ops)
+{
+    memset(c, 0, sizeof *c);
+    c->fd = fd;
+    c->timeout_us = timeout_us;
+    ops->ctx = c;
+    ops->init = client_init;
+    ops->step = client_step;
+    ops->reset = client_reset;
+}
+
 int hil_client_open(hil_client_t *c, const hil_external_t *x, sim_unit_ops_t *ops, char *err,
                     size_t err_len)
 {
     memset(c, 0, sizeof *c);
     c->fd = -1;
-    c->timeout_us = x->timeout_us;
     int fd = -1;
     if (hil_connect(x->transport, x->address, x->timeout_us, &fd, err, err_len) != HIL_OK) {
         return -1;
     }
-    c->fd = fd;
-    ops->ctx = c;
-    ops->init = client_init;
-    ops->step = client_step;
-    ops->reset = client_reset;
+    hil_client_attach(c, fd, x->timeout_us, ops);
     return 0;
 }
 

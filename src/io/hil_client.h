@@ -31,6 +31,10 @@ typedef struct hil_client {
 int hil_client_open(hil_client_t *c, const hil_external_t *x, sim_unit_ops_t *ops, char *err,
                     size_t err_len);
 
+/* The same over an already connected descriptor (a socketpair in the
+ * tests; c then owns fd). */
+void hil_client_attach(hil_client_t *c, int fd, int64_t timeout_us, sim_unit_ops_t *ops);
+
 /* Sends BYE (best effort) and closes the connection. */
 void hil_client_close(hil_client_t *c);
 

@@ -1,0 +1,228 @@
+/*
+ * test_hil_lockstep.c -- abs_unit = external in lock-step against the unit
+ * server gives trace.csv and summary.json byte-identical to abs_unit = on.
+ *
+ * The unit runs in a child process (fork, then hil_serve: the function
+ * `skidproof unit --listen` calls, linked from the same controller archive
+ * as abs_unit = on), so every frame really crosses a socket between two
+ * processes. Each scenario of scenarios/ listed below runs twice in this
+ * process: once with the linked controller, once through hil_client; the
+ * trace rows and the summary are written with the same writers as `skidproof
+ * run --out` (trace_csv, summary_json; "source" left out, the one line that
+ * names the file) and compared byte for byte. Over a Unix socket and TCP
+ * loopback; one run adds the injected unit reset (FM-36, RESET message) and
+ * a missed period (FM-35, a period index skipped on the wire).
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <signal.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmocka.h>
+
+#include "hil_client.h"
+#include "hil_server.h"
+#include "scenario_ini.h"
+#include "summary_json.h"
+#include "test_files.h"
+#include "trace_csv.h"
+
+static char g_dir[TEST_PATH_MAX];
+
+/* trace.csv and summary.json of one run, in memory. */
+typedef struct run_bytes {
+    char *trace;
+    size_t trace_len;
+    char *summary;
+    size_t summary_len;
+} run_bytes_t;
+
+static void run_to_bytes(const scenario_file_t *f, const sim_unit_ops_t *unit, run_bytes_t *out)
+{
+    static sim_summary_t s;
+    char err[512];
+    FILE *tr = open_memstream(&out->trace, &out->trace_len);
+    assert_non_null(tr);
+    assert_int_equal(trace_csv_header(tr), 0);
+    int rc = sim_run_with_unit(&f->sc, unit, trace_csv_on_row, tr, &s, err, sizeof err);
+    if (rc != SIM_OK) {
+        fail_msg("%s: %s", f->name, err);
+    }
+    assert_int_equal(fclose(tr), 0);
+    FILE *sj = open_memstream(&out->summary, &out->summary_len);
+    assert_non_null(sj);
+    assert_int_equal(summary_json_write(sj, f, NULL, &s), 0);
+    assert_int_equal(fclose(sj), 0);
+}
+
+/* Socket paths live in the scratch dir: they must fit sun_path. */
+static void set_address(hil_external_t *x, const char *a)
+{
+    size_t n = strlen(a);
+    assert_true(n < sizeof x->address);
+    memcpy(x->address, a, n + 1);
+}
+
+/* A unit process serving `sessions` runs on the endpoint. */
+static pid_t start_unit(hil_transport_kind_t kind, const char *address, const abs_params_t *p,
+                        long sessions)
+{
+    pid_t pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) {
+        static hil_server_opts_t o;
+        char err[256];
+        o.kind = kind;
+        o.address = address;
+        o.params = *p;
+        o.idle_timeout_us = 5000000;
+        o.sessions = sessions;
+        _exit(hil_serve(&o, NULL, err, sizeof err) == 0 ? 0 : 3);
+    }
+    return pid;
+}
+
+static void wait_unit(pid_t pid)
+{
+    int st = 0;
+    assert_int_equal(waitpid(pid, &st, 0), pid);
+    assert_true(WIFEXITED(st));
+    assert_int_equal(WEXITSTATUS(st), 0);
+}
+
+static void compare_one(const char *path, hil_transport_kind_t kind, const char *address,
+                        int with_unit_faults)
+{
+    static scenario_file_t f;
+    char err[512];
+    if (scenario_file_load(path, &f, err, sizeof err) != 0) {
+        fail_msg("%s", err);
+    }
+    assert_int_equal(f.sc.abs_unit, SIM_ABS_ON);
+    if (with_unit_faults) {
+        f.sc.faults.unit_reset_time_s = 3.0;
+        f.sc.faults.missed_period_time_s = 2.5;
+    }
+    run_bytes_t on, ext;
+    run_to_bytes(&f, NULL, &on);
+
+    pid_t pid = start_unit(kind, address, &f.sc.abs, 1);
+    hil_external_t x;
+    hil_external_default(&x);
+    x.enabled = 1;
+    x.transport = kind;
+    set_address(&x, address);
+    x.timeout_us = 2000000;
+    static hil_client_t c;
+    sim_unit_ops_t ops;
+    if (hil_client_open(&c, &x, &ops, err, sizeof err) != 0) {
+        (void)kill(pid, SIGKILL);
+        fail_msg("connect: %s", err);
+    }
+    run_to_bytes(&f, &ops, &ext);
+    hil_client_close(&c);
+    wait_unit(pid);
+
+    assert_true(on.trace_len > 1000);
+    assert_int_equal(on.trace_len, ext.trace_len);
+    assert_memory_equal(on.trace, ext.trace, on.trace_len);
+    assert_int_equal(on.summary_len, ext.summary_len);
+    assert_memory_equal(on.summary, ext.summary, on.summary_len);
+    free(on.trace);
+    free(on.summary);
+    free(ext.trace);
+    free(ext.summary);
+}
+
+static void unix_socket_identical(void **state)
+{
+    (void)state;
+    char sock[TEST_PATH_MAX + 16];
+    (void)snprintf(sock, sizeof sock, "%s/u.sock", g_dir);
+    compare_one("scenarios/dry_on.ini", HIL_TRANSPORT_UNIX, sock, 0);
+    compare_one("scenarios/fault_nose_sensor_on.ini", HIL_TRANSPORT_UNIX, sock, 0);
+    compare_one("scenarios/wet_on.ini", HIL_TRANSPORT_UNIX, sock, 1); /* RESET, skipped period */
+}
+
+static void tcp_loopback_identical(void **state)
+{
+    (void)state;
+    char addr[64];
+    (void)snprintf(addr, sizeof addr, "127.0.0.1:%d", 20000 + (int)(getpid() % 20000));
+    compare_one("scenarios/dry_on.ini", HIL_TRANSPORT_TCP, addr, 0);
+}
+
+/* A unit with other parameters is refused at HELLO with a clear message. */
+static void other_parameter_set_refused(void **state)
+{
+    (void)state;
+    static scenario_file_t f;
+    char err[512];
+    assert_int_equal(scenario_file_load("scenarios/dry_on.ini", &f, err, sizeof err), 0);
+    char sock[TEST_PATH_MAX + 16];
+    (void)snprintf(sock, sizeof sock, "%s/p.sock", g_dir);
+    abs_params_t other = f.sc.abs;
+    other.slip_enter_q10++;
+    pid_t pid = start_unit(HIL_TRANSPORT_UNIX, sock, &other, 1);
+    hil_external_t x;
+    hil_external_default(&x);
+    set_address(&x, sock);
+    static hil_client_t c;
+    sim_unit_ops_t ops;
+    assert_int_equal(hil_client_open(&c, &x, &ops, err, sizeof err), 0);
+    static sim_summary_t s;
+    int rc = sim_run_with_unit(&f.sc, &ops, NULL, NULL, &s, err, sizeof err);
+    hil_client_close(&c);
+    wait_unit(pid);
+    assert_int_equal(rc, SIM_ERR_UNIT);
+    assert_non_null(strstr(err, "another parameter set"));
+}
+
+/* Nobody listening: the connect gives up after timeout_us. */
+static void no_unit_times_out(void **state)
+{
+    (void)state;
+    hil_external_t x;
+    hil_external_default(&x);
+    char sock[TEST_PATH_MAX + 16];
+    (void)snprintf(sock, sizeof sock, "%s/nobody.sock", g_dir);
+    set_address(&x, sock);
+    x.timeout_us = 50000;
+    static hil_client_t c;
+    sim_unit_ops_t ops;
+    char err[256];
+    assert_int_equal(hil_client_open(&c, &x, &ops, err, sizeof err), -1);
+    assert_non_null(strstr(err, "no unit listening"));
+}
+
+static int setup(void **state)
+{
+    (void)state;
+    test_make_scratch_dir(g_dir, sizeof g_dir);
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    test_remove_tree(g_dir);
+    return 0;
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(unix_socket_identical),
+        cmocka_unit_test(tcp_loopback_identical),
+        cmocka_unit_test(other_parameter_set_refused),
+        cmocka_unit_test(no_unit_times_out),
+    };
+    return cmocka_run_group_tests_name("hil_lockstep", tests, setup, teardown);
+}
