@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "abs_config.h"
+#include "hil_external.h"
 #include "scenario_ini.h"
 
 typedef struct section_blurb {
@@ -140,6 +141,28 @@ static int write_abs_section(FILE *fp, const scenario_file_t *defaults)
     return 0;
 }
 
+/* [external] is parsed by hil_external_set (src/io/hil_external.c). */
+static int write_external_section(FILE *fp)
+{
+    char range[64];
+    (void)snprintf(range, sizeof range, "[%d, %d]", HIL_TIMEOUT_US_MIN, HIL_TIMEOUT_US_MAX);
+    int rc = fputs("\n### [external]\n\nThe unit of abs_unit = external: the controller served "
+                   "by `skidproof unit --listen` (or any unit speaking docs/protocol.md), run in "
+                   "lock-step. Required with abs_unit = external, refused otherwise.\n\n"
+                   "| key | type | unit | default | range | description |\n"
+                   "|---|---|---|---|---|---|\n"
+                   "| `transport` | enum | - | unix | unix, tcp | byte stream to the unit "
+                   "(serial: not implemented yet) |\n"
+                   "| `address` | text | - | (none) | 1..107 characters | socket path (unix) or "
+                   "IPv4-address:port (tcp), e.g. 127.0.0.1:5017 |\n", fp) < 0;
+    rc |= fprintf(fp, "| `timeout_us` | integer | us | %d | %s | bound of every wait for the "
+                  "unit (connect, each reply); a late reply ends the run |\n",
+                  HIL_TIMEOUT_US_DEFAULT, range) < 0;
+    rc |= fputs("| `mode` | enum | - | lockstep | lockstep | the plant waits for each reply "
+                "(realtime: not implemented yet) |\n", fp) < 0;
+    return rc ? -1 : 0;
+}
+
 int key_doc_write(FILE *fp)
 {
     static scenario_file_t defaults;
@@ -158,5 +181,8 @@ int key_doc_write(FILE *fp)
             return -1;
         }
     }
-    return write_abs_section(fp, &defaults);
+    if (write_abs_section(fp, &defaults) != 0) {
+        return -1;
+    }
+    return write_external_section(fp);
 }
