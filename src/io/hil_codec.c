@@ -162,19 +162,13 @@ int hil_header_check(const uint8_t *b, size_t len, size_t *frame_size)
     return HIL_OK;
 }
 
-/*@ requires \valid(m);
-    assigns *m;
-*/
-static void zero_msg(hil_msg_t *m)
-{
-    static const hil_msg_t zero;
-    *m = zero;
-}
-
+/* The fields are decoded into a local and stored once at the end: the
+ * proof then needs no argument that writes to *m leave the bytes alone. */
 int hil_decode(const uint8_t *b, size_t len, hil_msg_t *m)
 {
+    static const hil_msg_t zero;
     size_t size = 0;
-    zero_msg(m);
+    *m = zero;
     int rc = hil_header_check(b, len, &size);
     if (rc != HIL_OK) {
         return rc;
@@ -190,50 +184,52 @@ int hil_decode(const uint8_t *b, size_t len, hil_msg_t *m)
         return HIL_ERR_CRC;
     }
     const size_t p = HIL_HEADER_SIZE;
-    m->type = b[3];
-    m->seq = get32(b, 6);
-    m->period = get32(b, 10);
-    switch (m->type) {
+    hil_msg_t d = zero;
+    d.type = b[3];
+    d.seq = get32(b, 6);
+    d.period = get32(b, 10);
+    switch (d.type) {
     case HIL_MSG_HELLO:
-        m->io.period_us = get16(b, p);
-        m->io.wheel_pulses_per_rev = get16(b, p + 2);
-        m->io.wheel_radius_mm = get16(b, p + 4);
-        m->io.nose_pulses_per_rev = get16(b, p + 6);
-        m->io.nose_radius_mm = get16(b, p + 8);
-        m->io.pressure_full_scale_kpa = get16(b, p + 10);
-        m->io.supply_kpa = get16(b, p + 12);
+        d.io.period_us = get16(b, p);
+        d.io.wheel_pulses_per_rev = get16(b, p + 2);
+        d.io.wheel_radius_mm = get16(b, p + 4);
+        d.io.nose_pulses_per_rev = get16(b, p + 6);
+        d.io.nose_radius_mm = get16(b, p + 8);
+        d.io.pressure_full_scale_kpa = get16(b, p + 10);
+        d.io.supply_kpa = get16(b, p + 12);
         break;
     case HIL_MSG_CONFIG:
-        m->config.init_rc = get16(b, p);
-        m->config.param_count = get16(b, p + 2);
-        m->config.params_id = get32(b, p + 4);
+        d.config.init_rc = get16(b, p);
+        d.config.param_count = get16(b, p + 2);
+        d.config.params_id = get32(b, p + 4);
         break;
     case HIL_MSG_FRAME:
-        m->frame.brake_pressure_adc = get16(b, p);
-        m->frame.pedal_adc = get16(b, p + 2);
-        m->frame.wheel_pulses = get16(b, p + 4);
-        m->frame.nose_pulses = get16(b, p + 6);
-        m->frame.weight_on_wheels = b[p + 8];
-        m->frame.abs_switch = b[p + 9];
+        d.frame.brake_pressure_adc = get16(b, p);
+        d.frame.pedal_adc = get16(b, p + 2);
+        d.frame.wheel_pulses = get16(b, p + 4);
+        d.frame.nose_pulses = get16(b, p + 6);
+        d.frame.weight_on_wheels = b[p + 8];
+        d.frame.abs_switch = b[p + 9];
         break;
     case HIL_MSG_OUTPUT:
-        m->out.valve_dac = get16(b, p);
-        m->out.situation = b[p + 2];
-        m->out.faults = b[p + 3];
-        m->out.antiskid_inop = b[p + 4];
-        m->view.decel_flag = b[p + 5];
-        m->view.slip_flag = b[p + 6];
-        m->view.modulating = b[p + 7];
-        m->view.decel_mmps2 = to_s32(get32(b, p + 8));
-        m->view.ref_mmps = to_s32(get32(b, p + 12));
-        m->view.wheel_mmps = to_s32(get32(b, p + 16));
+        d.out.valve_dac = get16(b, p);
+        d.out.situation = b[p + 2];
+        d.out.faults = b[p + 3];
+        d.out.antiskid_inop = b[p + 4];
+        d.view.decel_flag = b[p + 5];
+        d.view.slip_flag = b[p + 6];
+        d.view.modulating = b[p + 7];
+        d.view.decel_mmps2 = to_s32(get32(b, p + 8));
+        d.view.ref_mmps = to_s32(get32(b, p + 12));
+        d.view.wheel_mmps = to_s32(get32(b, p + 16));
         break;
     case HIL_MSG_ERROR:
-        m->error_code = get16(b, p);
+        d.error_code = get16(b, p);
         break;
     default: /* RESET, BYE: no payload */
         break;
     }
+    *m = d;
     return HIL_OK;
 }
 
