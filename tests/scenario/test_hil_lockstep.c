@@ -5,12 +5,13 @@
  * The unit runs in a child process (fork, then hil_serve: the function
  * `skidproof unit --listen` calls, linked from the same controller archive
  * as abs_unit = on), so every frame really crosses a socket between two
- * processes. Each scenario of scenarios/ listed below runs twice in this
- * process: once with the linked controller, once through hil_client; the
+ * processes. Every abs=on scenario of the default campaign (the top-level
+ * scenarios/ files named _on.ini)
+ * runs twice in this process: once with the linked controller, once through hil_client; the
  * trace rows and the summary are written with the same writers as `skidproof
  * run --out` (trace_csv, summary_json; "source" left out, the one line that
- * names the file) and compared byte for byte. Over a Unix socket and TCP
- * loopback; one run adds the injected unit reset (FM-36, RESET message) and
+ * names the file) and compared byte for byte, over a Unix socket and over
+ * TCP loopback; one more run adds the injected unit reset (FM-36, RESET message) and
  * a missed period (FM-35, a period index skipped on the wire).
  */
 #include <setjmp.h>
@@ -26,6 +27,7 @@
 #include <unistd.h>
 
 #include <cmocka.h>
+#include <glob.h>
 
 #include "hil_client.h"
 #include "hil_server.h"
@@ -141,13 +143,24 @@ static void compare_one(const char *path, hil_transport_kind_t kind, const char 
     free(ext.summary);
 }
 
+/* Every abs=on scenario of the default campaign (the top-level scenarios/ files named _on.ini). */
+static void compare_campaign(hil_transport_kind_t kind, const char *address)
+{
+    glob_t g;
+    assert_int_equal(glob("scenarios/*_on.ini", 0, NULL, &g), 0);
+    assert_true(g.gl_pathc >= 5);
+    for (size_t i = 0; i < g.gl_pathc; i++) {
+        compare_one(g.gl_pathv[i], kind, address, 0);
+    }
+    globfree(&g);
+}
+
 static void unix_socket_identical(void **state)
 {
     (void)state;
     char sock[TEST_PATH_MAX + 16];
     (void)snprintf(sock, sizeof sock, "%s/u.sock", g_dir);
-    compare_one("scenarios/dry_on.ini", HIL_TRANSPORT_UNIX, sock, 0);
-    compare_one("scenarios/fault_nose_sensor_on.ini", HIL_TRANSPORT_UNIX, sock, 0);
+    compare_campaign(HIL_TRANSPORT_UNIX, sock);
     compare_one("scenarios/wet_on.ini", HIL_TRANSPORT_UNIX, sock, 1); /* RESET, skipped period */
 }
 
@@ -156,7 +169,7 @@ static void tcp_loopback_identical(void **state)
     (void)state;
     char addr[64];
     (void)snprintf(addr, sizeof addr, "127.0.0.1:%d", 20000 + (int)(getpid() % 20000));
-    compare_one("scenarios/dry_on.ini", HIL_TRANSPORT_TCP, addr, 0);
+    compare_campaign(HIL_TRANSPORT_TCP, addr);
 }
 
 /* A unit with other parameters is refused at HELLO with a clear message. */
