@@ -6,13 +6,13 @@
  * `skidproof unit --listen` calls, linked from the same controller archive
  * as abs_unit = on), so every frame really crosses a socket between two
  * processes. Every abs=on scenario of the default campaign (the top-level
- * scenarios/ files named _on.ini)
- * runs twice in this process: once with the linked controller, once through hil_client; the
- * trace rows and the summary are written with the same writers as `skidproof
- * run --out` (trace_csv, summary_json; "source" left out, the one line that
- * names the file) and compared byte for byte, over a Unix socket and over
- * TCP loopback; one more run adds the injected unit reset (FM-36, RESET message) and
- * a missed period (FM-35, a period index skipped on the wire).
+ * scenarios/ files named _on.ini) runs twice in this process: once with the
+ * linked controller, once through hil_client. The trace rows and the
+ * summary are written with the same writers as `skidproof run --out`
+ * (trace_csv, summary_json; "source" left out, the one line that names the
+ * file) and compared byte for byte, over a Unix socket and over TCP
+ * loopback. One more run adds the injected unit reset (FM-36, the RESET
+ * message) and a missed period (FM-35, a period index skipped on the wire).
  */
 #include <setjmp.h>
 #include <stdarg.h>
