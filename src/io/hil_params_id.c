@@ -3,15 +3,15 @@
 
 #include "hil_codec.h"
 
-/* Serialized size: the sum of the rows' widths; the largest table row type
- * is uint32_t. */
-#define HIL_ID_ROW_SIZE(g, f, t, ...) +sizeof(t)
-enum { HIL_ID_BYTES = 0 ABS_PARAM_TABLE(HIL_ID_ROW_SIZE) };
-#undef HIL_ID_ROW_SIZE
-
-#define HIL_ID_ROW_COUNT(g, f, t, ...) +1
-enum { HIL_ID_ROWS = 0 ABS_PARAM_TABLE(HIL_ID_ROW_COUNT) };
-#undef HIL_ID_ROW_COUNT
+/* Serialized size and row count from the table: structs of byte arrays
+ * (no padding between uint8_t members), one member per row. */
+#define HIL_ID_ROW_BYTES(g, f, t, ...) uint8_t f[sizeof(t)];
+#define HIL_ID_ROW_ONE(g, f, t, ...) uint8_t f;
+struct hil_id_bytes { ABS_PARAM_TABLE(HIL_ID_ROW_BYTES) };
+struct hil_id_rows { ABS_PARAM_TABLE(HIL_ID_ROW_ONE) };
+#undef HIL_ID_ROW_BYTES
+#undef HIL_ID_ROW_ONE
+enum { HIL_ID_BYTES = sizeof(struct hil_id_bytes), HIL_ID_ROWS = sizeof(struct hil_id_rows) };
 
 static size_t put_le(uint8_t *b, size_t at, uint32_t v, size_t width)
 {

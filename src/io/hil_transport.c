@@ -208,7 +208,7 @@ int hil_connect(hil_transport_kind_t kind, const char *address, int64_t timeout_
                     now_us() >= deadline ? "no unit listening within timeout_us" : strerror(e));
             return now_us() >= deadline ? HIL_ERR_TIMEOUT : HIL_ERR_IO;
         }
-        struct timespec pause = {0, 10 * 1000 * 1000}; /* 10 ms between attempts */
+        struct timespec pause = {0, 10000000L}; /* 10 ms between attempts */
         (void)nanosleep(&pause, NULL);
     }
 }
