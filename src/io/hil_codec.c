@@ -73,18 +73,20 @@ uint32_t hil_crc32(const uint8_t *p, size_t n)
         loop variant n - i;
     */
     for (size_t i = 0; i < n; i++) {
-        c = crc_table[(c ^ p[i]) & 0xFFu] ^ (c >> 8);
+        c = crc_table[(c ^ p[i]) % 256u] ^ (c / 256u); /* = (c ^ p) & 0xFF, c >> 8 */
     }
     return c ^ 0xFFFFFFFFu;
 }
 
+/* Arithmetic rather than shifts and ORs, here and below: the same values,
+ * and linear arithmetic is what the provers are good at. */
 /*@ requires \valid_read(b + (i .. i + 1));
     assigns \nothing;
     ensures \result == hil_le16((uint8_t *)b, i);
 */
 static uint16_t get16(const uint8_t *b, size_t i)
 {
-    return (uint16_t)(b[i] | (uint16_t)(b[i + 1] << 8));
+    return (uint16_t)(b[i] + 256u * b[i + 1]);
 }
 
 /*@ requires \valid_read(b + (i .. i + 3));
@@ -93,8 +95,7 @@ static uint16_t get16(const uint8_t *b, size_t i)
 */
 static uint32_t get32(const uint8_t *b, size_t i)
 {
-    return (uint32_t)b[i] | ((uint32_t)b[i + 1] << 8) | ((uint32_t)b[i + 2] << 16) |
-           ((uint32_t)b[i + 3] << 24);
+    return (uint32_t)b[i] + 256u * b[i + 1] + 65536u * b[i + 2] + 16777216u * b[i + 3];
 }
 
 /* Two's complement without an implementation-defined conversion. */
@@ -114,8 +115,8 @@ static int32_t to_s32(uint32_t u)
 */
 static void put16(uint8_t *b, size_t i, uint16_t v)
 {
-    b[i] = (uint8_t)(v & 0xFFu);
-    b[i + 1] = (uint8_t)(v >> 8);
+    b[i] = (uint8_t)(v % 256u);
+    b[i + 1] = (uint8_t)(v / 256u);
 }
 
 /*@ requires \valid(b + (i .. i + 3));
@@ -123,10 +124,10 @@ static void put16(uint8_t *b, size_t i, uint16_t v)
 */
 static void put32(uint8_t *b, size_t i, uint32_t v)
 {
-    b[i] = (uint8_t)(v & 0xFFu);
-    b[i + 1] = (uint8_t)((v >> 8) & 0xFFu);
-    b[i + 2] = (uint8_t)((v >> 16) & 0xFFu);
-    b[i + 3] = (uint8_t)(v >> 24);
+    b[i] = (uint8_t)(v % 256u);
+    b[i + 1] = (uint8_t)(v / 256u % 256u);
+    b[i + 2] = (uint8_t)(v / 65536u % 256u);
+    b[i + 3] = (uint8_t)(v / 16777216u);
 }
 
 /* The signed view fields travel as their two's complement bits. */

@@ -143,33 +143,43 @@ int hil_header_check(const uint8_t *b, size_t len, size_t *frame_size);
 /* Decodes exactly one frame of len bytes (no more: trailing bytes are
  * HIL_ERR_OVERSIZE). HIL_OK and *m filled, or an HIL_ERR_* code (1..7) and
  * *m zeroed. Never reads outside b[0 .. len-1], for any len and bytes. */
+/* The byte terms are read at entry (\old): the same values, since only *m
+ * is assigned, and the proof needs no frame argument about the stores. */
 /*@ requires len <= 65536 && \valid_read(b + (0 .. len - 1)) && \valid(m);
     requires \separated(m, b + (0 .. len - 1));
     assigns *m;
     ensures 0 <= \result <= HIL_ERR_CRC;
-    ensures \result == HIL_OK ==> hil_header_ok(b) &&
-              len == HIL_HEADER_SIZE + hil_le16(b, 4) + HIL_CRC_SIZE &&
-              m->type == b[3] && m->seq == hil_le32(b, 6) && m->period == hil_le32(b, 10);
+    ensures \result == HIL_OK ==> \old(hil_header_ok(b)) &&
+              len == HIL_HEADER_SIZE + \old(hil_le16(b, 4)) + HIL_CRC_SIZE;
+    ensures \result == HIL_OK ==> m->type == \old(b[3]) && m->seq == \old(hil_le32(b, 6)) &&
+              m->period == \old(hil_le32(b, 10));
     ensures \result == HIL_OK && m->type == HIL_MSG_FRAME ==>
-              m->frame.brake_pressure_adc == hil_le16(b, 14) && m->frame.pedal_adc == hil_le16(b, 16) &&
-              m->frame.wheel_pulses == hil_le16(b, 18) && m->frame.nose_pulses == hil_le16(b, 20) &&
-              m->frame.weight_on_wheels == b[22] && m->frame.abs_switch == b[23];
+              m->frame.brake_pressure_adc == \old(hil_le16(b, 14)) &&
+              m->frame.pedal_adc == \old(hil_le16(b, 16)) &&
+              m->frame.wheel_pulses == \old(hil_le16(b, 18)) &&
+              m->frame.nose_pulses == \old(hil_le16(b, 20)) &&
+              m->frame.weight_on_wheels == \old(b[22]) && m->frame.abs_switch == \old(b[23]);
     ensures \result == HIL_OK && m->type == HIL_MSG_OUTPUT ==>
-              m->out.valve_dac == hil_le16(b, 14) && m->out.situation == b[16] &&
-              m->out.faults == b[17] && m->out.antiskid_inop == b[18] &&
-              m->view.decel_flag == b[19] && m->view.slip_flag == b[20] && m->view.modulating == b[21] &&
-              m->view.decel_mmps2 == hil_s32(hil_le32(b, 22)) &&
-              m->view.ref_mmps == hil_s32(hil_le32(b, 26)) &&
-              m->view.wheel_mmps == hil_s32(hil_le32(b, 30));
+              m->out.valve_dac == \old(hil_le16(b, 14)) && m->out.situation == \old(b[16]) &&
+              m->out.faults == \old(b[17]) && m->out.antiskid_inop == \old(b[18]) &&
+              m->view.decel_flag == \old(b[19]) && m->view.slip_flag == \old(b[20]) &&
+              m->view.modulating == \old(b[21]) &&
+              m->view.decel_mmps2 == \old(hil_s32(hil_le32(b, 22))) &&
+              m->view.ref_mmps == \old(hil_s32(hil_le32(b, 26))) &&
+              m->view.wheel_mmps == \old(hil_s32(hil_le32(b, 30)));
     ensures \result == HIL_OK && m->type == HIL_MSG_HELLO ==>
-              m->io.period_us == hil_le16(b, 14) && m->io.wheel_pulses_per_rev == hil_le16(b, 16) &&
-              m->io.wheel_radius_mm == hil_le16(b, 18) && m->io.nose_pulses_per_rev == hil_le16(b, 20) &&
-              m->io.nose_radius_mm == hil_le16(b, 22) &&
-              m->io.pressure_full_scale_kpa == hil_le16(b, 24) && m->io.supply_kpa == hil_le16(b, 26);
+              m->io.period_us == \old(hil_le16(b, 14)) &&
+              m->io.wheel_pulses_per_rev == \old(hil_le16(b, 16)) &&
+              m->io.wheel_radius_mm == \old(hil_le16(b, 18)) &&
+              m->io.nose_pulses_per_rev == \old(hil_le16(b, 20)) &&
+              m->io.nose_radius_mm == \old(hil_le16(b, 22)) &&
+              m->io.pressure_full_scale_kpa == \old(hil_le16(b, 24)) &&
+              m->io.supply_kpa == \old(hil_le16(b, 26));
     ensures \result == HIL_OK && m->type == HIL_MSG_CONFIG ==>
-              m->config.init_rc == hil_le16(b, 14) && m->config.param_count == hil_le16(b, 16) &&
-              m->config.params_id == hil_le32(b, 18);
-    ensures \result == HIL_OK && m->type == HIL_MSG_ERROR ==> m->error_code == hil_le16(b, 14);
+              m->config.init_rc == \old(hil_le16(b, 14)) &&
+              m->config.param_count == \old(hil_le16(b, 16)) &&
+              m->config.params_id == \old(hil_le32(b, 18));
+    ensures \result == HIL_OK && m->type == HIL_MSG_ERROR ==> m->error_code == \old(hil_le16(b, 14));
 */
 int hil_decode(const uint8_t *b, size_t len, hil_msg_t *m);
 
