@@ -163,13 +163,16 @@ int hil_header_check(const uint8_t *b, size_t len, size_t *frame_size)
     return HIL_OK;
 }
 
-/* The fields are decoded into a local and stored once at the end: the
- * proof then needs no argument that writes to *m leave the bytes alone. */
-int hil_decode(const uint8_t *b, size_t len, hil_msg_t *m)
+/* Header, size and CRC of a whole frame; reads only. */
+/*@ requires len <= 65536 && \valid_read(b + (0 .. len - 1));
+    assigns \nothing;
+    ensures 0 <= \result <= HIL_ERR_CRC;
+    ensures \result == HIL_OK ==> len >= HIL_HEADER_SIZE && hil_header_ok(b) &&
+              len == HIL_HEADER_SIZE + hil_le16(b, 4) + HIL_CRC_SIZE;
+*/
+static int check_frame(const uint8_t *b, size_t len)
 {
-    static const hil_msg_t zero;
     size_t size = 0;
-    *m = zero;
     int rc = hil_header_check(b, len, &size);
     if (rc != HIL_OK) {
         return rc;
@@ -183,6 +186,20 @@ int hil_decode(const uint8_t *b, size_t len, hil_msg_t *m)
     const size_t body = size - HIL_CRC_SIZE;
     if (hil_crc32(b, body) != get32(b, body)) {
         return HIL_ERR_CRC;
+    }
+    return HIL_OK;
+}
+
+/* Nothing is stored before the checks, and the fields are decoded into a
+ * local stored once at the end: the proof then needs no argument that a
+ * store into *m leaves the bytes alone. */
+int hil_decode(const uint8_t *b, size_t len, hil_msg_t *m)
+{
+    static const hil_msg_t zero;
+    int rc = check_frame(b, len);
+    if (rc != HIL_OK) {
+        *m = zero;
+        return rc;
     }
     const size_t p = HIL_HEADER_SIZE;
     hil_msg_t d = zero;
