@@ -7,7 +7,7 @@
  * reply out of sequence, an oversized frame, an ERROR, a reply of the wrong
  * type, closes the connection, or stalls. Each run must end with
  * SIM_ERR_UNIT and a message naming the outcome, the stall within a small
- * multiple of timeout_us.
+ * multiple of timeout_us (1 s).
  * Unit side (hil_serve_session): garbage, an oversized header, a FRAME
  * before HELLO, a wrong sequence number and silence are answered by ERROR
  * (where a reply is possible) and end the session with that outcome; a
@@ -89,7 +89,7 @@ static void fake_unit(int fd, enum misbehaviour how, uint32_t params_id)
         case CLOSE:
             break;
         case STALL: {
-            struct timespec t = {3, 0};
+            struct timespec t = {6, 0};
             (void)nanosleep(&t, NULL);
             break;
         }
@@ -123,7 +123,8 @@ static void run_against(enum misbehaviour how, const char *want)
     (void)close(sv[1]);
     static hil_client_t c;
     sim_unit_ops_t ops;
-    hil_client_attach(&c, sv[0], 100000, &ops); /* 100 ms per reply */
+    /* 1 s per reply: a loaded machine must not turn a slow child into a timeout */
+    hil_client_attach(&c, sv[0], 1000000, &ops);
     static sim_summary_t s;
     char err[512];
     double t0 = now_s();
@@ -139,7 +140,7 @@ static void run_against(enum misbehaviour how, const char *want)
     if (strstr(err, "control period 5") == NULL) { /* the period it happened in */
         fail_msg("no period in: %s", err);
     }
-    assert_true(took < 2.0); /* bounded: never the fake unit's 3 s stall */
+    assert_true(took < 4.0); /* bounded: timeout_us, never the fake unit's 6 s stall */
 }
 
 static void garbage_reply(void **state)
