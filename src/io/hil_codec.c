@@ -79,8 +79,10 @@ uint32_t hil_crc32(const uint8_t *p, size_t n)
 }
 
 /* Arithmetic rather than shifts and ORs, here and below: the same values,
- * and linear arithmetic is what the provers are good at. */
-/*@ requires \valid_read(b + (i .. i + 1));
+ * and linear arithmetic is what the provers are good at. i is bounded so
+ * that i + 1 .. i + 3 cannot wrap (validity alone does not say so); every
+ * caller passes an offset inside a frame of at most HIL_MAX_FRAME bytes. */
+/*@ requires i <= 65536 && \valid_read(b + (i .. i + 1));
     assigns \nothing;
     ensures \result == hil_le16((uint8_t *)b, i);
 */
@@ -89,7 +91,7 @@ static uint16_t get16(const uint8_t *b, size_t i)
     return (uint16_t)(b[i] + 256u * b[i + 1]);
 }
 
-/*@ requires \valid_read(b + (i .. i + 3));
+/*@ requires i <= 65536 && \valid_read(b + (i .. i + 3));
     assigns \nothing;
     ensures \result == hil_le32((uint8_t *)b, i);
 */
@@ -110,7 +112,7 @@ static int32_t to_s32(uint32_t u)
     return -(int32_t)(0xFFFFFFFFu - u) - 1;
 }
 
-/*@ requires \valid(b + (i .. i + 1));
+/*@ requires i <= 65536 && \valid(b + (i .. i + 1));
     assigns b[i .. i + 1];
 */
 static void put16(uint8_t *b, size_t i, uint16_t v)
@@ -119,7 +121,7 @@ static void put16(uint8_t *b, size_t i, uint16_t v)
     b[i + 1] = (uint8_t)(v / 256u);
 }
 
-/*@ requires \valid(b + (i .. i + 3));
+/*@ requires i <= 65536 && \valid(b + (i .. i + 3));
     assigns b[i .. i + 3];
 */
 static void put32(uint8_t *b, size_t i, uint32_t v)
