@@ -66,8 +66,9 @@ int hil_endpoint_parse(const char *spec, hil_transport_kind_t *kind, char *addre
     }
     size_t n = strlen(rest);
     if (n == 0 || n >= address_len || n >= HIL_ADDRESS_MAX) {
-        set_err(err, err_len, "endpoint '%s': address empty or longer than %s bytes", spec,
-                "107");
+        /* the reason first: a long spec may not fit the message */
+        set_err(err, err_len, "endpoint address empty or longer than %s bytes: '%s'", "107",
+                spec);
         return -1;
     }
     memcpy(address, rest, n + 1);

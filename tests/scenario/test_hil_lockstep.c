@@ -76,6 +76,7 @@ static void set_address(hil_external_t *x, const char *a)
 static pid_t start_unit(hil_transport_kind_t kind, const char *address, const abs_params_t *p,
                         long sessions)
 {
+    (void)fflush(NULL); /* the child exits with exit(): nothing buffered twice */
     pid_t pid = fork();
     assert_true(pid >= 0);
     if (pid == 0) {
@@ -86,7 +87,8 @@ static pid_t start_unit(hil_transport_kind_t kind, const char *address, const ab
         o.params = *p;
         o.idle_timeout_us = 5000000;
         o.sessions = sessions;
-        _exit(hil_serve(&o, NULL, err, sizeof err) == 0 ? 0 : 3);
+        /* exit, not _exit: the coverage build records the server's lines */
+        exit(hil_serve(&o, NULL, err, sizeof err) == 0 ? 0 : 3);
     }
     return pid;
 }

@@ -18,6 +18,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <signal.h>
 #include <string.h>
 #include <sys/socket.h>
@@ -195,13 +196,14 @@ static int start_session(void)
     scenario_default(&sc);
     int sv[2];
     assert_int_equal(socketpair(AF_UNIX, SOCK_STREAM, 0, sv), 0);
+    (void)fflush(NULL); /* the child exits with exit(): nothing buffered twice */
     g_server = fork();
     assert_true(g_server >= 0);
     if (g_server == 0) {
         (void)close(sv[0]);
         hil_session_result_t r;
         hil_serve_session(sv[1], &sc.abs, 200000, &r);
-        _exit(r.end);
+        exit(r.end); /* exit, not _exit: the coverage build records the server's lines */
     }
     (void)close(sv[1]);
     return sv[0];
