@@ -3,8 +3,9 @@
 # error for any input bytes and any length (-wp-rte), and every decoded field
 # exactly the little-endian value of its bytes (the contracts in hil_codec.h).
 #   make proof-hil          prove (prover runs, refreshes proofs/cache/hil)
-#   make proof-replay-hil   replay from the committed cache only
-# NOT YET IN THE GATE: hil is in PROOF_SPLIT_MODULES (its targets exist) but
+#   make proof-replay-hil   replay from the cache only
+# The cache is not committed yet (it would hold unfinished runs of earlier
+# versions of the decoder). NOT YET IN THE GATE: hil is in PROOF_SPLIT_MODULES (its targets exist) but
 # not in PROOF_MODULES, so make proof / proof-replay / check do not run it.
 # What is proved and what is not: docs/protocol.md "Proof". Add it to
 # PROOF_MODULES once `make proof-hil` reports every goal proved.
