@@ -79,6 +79,21 @@ static void e_fmea_edges_hi(abs_params_t *p)
     p->press_fault_kpa = 10000u;
     p->press_fault_ms = 5000u;
 }
+/* SR-04 and SR-15 discriminator parameters, one LSB outside and at each bound */
+static void e_spinup_accel_lo(abs_params_t *p) { p->spinup_accel_mmps2 = 999u; }
+static void e_spinup_accel_hi(abs_params_t *p) { p->spinup_accel_mmps2 = 200001u; }
+static void e_dropout_lo(abs_params_t *p) { p->wheel_dropout_mmps2 = 499999u; }
+static void e_dropout_hi(abs_params_t *p) { p->wheel_dropout_mmps2 = 5000001u; }
+static void e_discr_edges_lo(abs_params_t *p)
+{
+    p->spinup_accel_mmps2 = 1000u;
+    p->wheel_dropout_mmps2 = 500000u;
+}
+static void e_discr_edges_hi(abs_params_t *p)
+{
+    p->spinup_accel_mmps2 = 200000u;
+    p->wheel_dropout_mmps2 = 5000000u;
+}
 static void e_scaling(abs_params_t *p) { p->io.wheel_pulses_per_rev = 4096u; p->io.wheel_radius_mm = 100u; p->io.period_us = 10000u; p->sensor_max_mmps = 250000u; }
 /* the nose scale alone beyond 24 bits (one tooth, large wheel, short window) */
 static void e_scaling_nose(abs_params_t *p)
@@ -204,6 +219,12 @@ static void test_SR_11_invalid_parameters_refused(void **state)
     assert_int_equal(init_with(e_press_ms_hi), ABS_PARAM_PRESSURE);
     assert_int_equal(init_with(e_fmea_edges_lo), ABS_PARAM_OK);
     assert_int_equal(init_with(e_fmea_edges_hi), ABS_PARAM_OK);
+    assert_int_equal(init_with(e_spinup_accel_lo), ABS_PARAM_SPINUP);
+    assert_int_equal(init_with(e_spinup_accel_hi), ABS_PARAM_SPINUP);
+    assert_int_equal(init_with(e_dropout_lo), ABS_PARAM_LOCK);
+    assert_int_equal(init_with(e_dropout_hi), ABS_PARAM_LOCK);
+    assert_int_equal(init_with(e_discr_edges_lo), ABS_PARAM_OK);
+    assert_int_equal(init_with(e_discr_edges_hi), ABS_PARAM_OK);
 }
 
 /* A drop rate beyond full scale in one period saturates at 4095 counts
