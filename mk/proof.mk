@@ -63,7 +63,11 @@ PROOF_controller_FLAGS := -cpp-extra-args="-Isrc/controller -Ispec"
 # goal's cache key changes with the function selection (its string table is
 # a global that the selection keeps or drops). With the monitors in "init"
 # as well, that lane took 379 s.
-PROOF_controller_PARTS := stages state init rest lemmas
+# Order = start order under make -j2: the longest part (state, 322 s in the
+# fresh-clone replay) shares its lane with init (110 s), stages (183 s) with
+# rest (165 s): 432 s for the module instead of 458 s with stages, init and
+# rest on one lane.
+PROOF_controller_PARTS := state stages rest init lemmas
 PROOF_controller_NOLET := decide_command decide_mode validate_inputs decide_recovery
 PROOF_controller_STATE := store_state abs_step measure_speeds nose_monitor
 PROOF_controller_INIT  := abs_init check_params derive_constants reset_dynamic \
