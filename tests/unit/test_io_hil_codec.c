@@ -16,35 +16,8 @@
 
 #include "abs_params.h"
 #include "hil_codec.h"
+#include "hil_msg_equal.h"
 #include "hil_params_id.h"
-
-/* Field by field: struct copies need not carry padding bytes, so a byte
- * comparison of two equal messages can differ. */
-static int msg_equal(const hil_msg_t *a, const hil_msg_t *b)
-{
-    return a->type == b->type && a->seq == b->seq && a->period == b->period &&
-           a->io.period_us == b->io.period_us &&
-           a->io.wheel_pulses_per_rev == b->io.wheel_pulses_per_rev &&
-           a->io.wheel_radius_mm == b->io.wheel_radius_mm &&
-           a->io.nose_pulses_per_rev == b->io.nose_pulses_per_rev &&
-           a->io.nose_radius_mm == b->io.nose_radius_mm &&
-           a->io.pressure_full_scale_kpa == b->io.pressure_full_scale_kpa &&
-           a->io.supply_kpa == b->io.supply_kpa && a->config.init_rc == b->config.init_rc &&
-           a->config.param_count == b->config.param_count &&
-           a->config.params_id == b->config.params_id &&
-           a->frame.brake_pressure_adc == b->frame.brake_pressure_adc &&
-           a->frame.pedal_adc == b->frame.pedal_adc &&
-           a->frame.wheel_pulses == b->frame.wheel_pulses &&
-           a->frame.nose_pulses == b->frame.nose_pulses &&
-           a->frame.weight_on_wheels == b->frame.weight_on_wheels &&
-           a->frame.abs_switch == b->frame.abs_switch && a->out.valve_dac == b->out.valve_dac &&
-           a->out.situation == b->out.situation && a->out.faults == b->out.faults &&
-           a->out.antiskid_inop == b->out.antiskid_inop &&
-           a->view.decel_mmps2 == b->view.decel_mmps2 && a->view.ref_mmps == b->view.ref_mmps &&
-           a->view.wheel_mmps == b->view.wheel_mmps && a->view.decel_flag == b->view.decel_flag &&
-           a->view.slip_flag == b->view.slip_flag && a->view.modulating == b->view.modulating &&
-           a->error_code == b->error_code;
-}
 
 static hil_msg_t sample(uint8_t type)
 {
@@ -85,7 +58,7 @@ static void round_trip_every_type(void **state)
         size_t n = hil_encode(&m, b, sizeof b);
         assert_int_equal(n, HIL_HEADER_SIZE + (size_t)hil_payload_length(t) + HIL_CRC_SIZE);
         assert_int_equal(hil_decode(b, n, &d), HIL_OK);
-        assert_true(msg_equal(&m, &d));
+        assert_true(hil_msg_equal(&m, &d));
     }
 }
 
@@ -124,7 +97,7 @@ static void assert_zeroed(const hil_msg_t *m)
 {
     hil_msg_t z;
     memset(&z, 0, sizeof z);
-    assert_true(msg_equal(m, &z));
+    assert_true(hil_msg_equal(m, &z));
 }
 
 static size_t good(uint8_t *b, uint8_t type)
