@@ -109,6 +109,16 @@
     logic integer abs_count_repeats(integer wow, integer valid, integer count, integer prev) =
       wow == 1 && valid == 1 && count != 0 && count == prev ? 1 : 0;
 
+    // SR-20: a valid count whose second difference c - 2 c1 + c2 (c1, c2 the two counts
+    // before it) is larger in magnitude than bound: a jump no wheel can make
+    logic integer abs_count_jump(integer valid, integer c, integer c1, integer c2, integer bound) =
+      valid == 1 && (c - 2 * c1 + c2 > bound || c - 2 * c1 + c2 < -bound) ? 1 : 0;
+
+    // SR-20: a leaky count: charge more per event (saturating at limit), one less otherwise
+    logic integer abs_leak(integer event, integer level, integer charge, integer limit) =
+      event == 1 ? (level + charge < limit ? level + charge : limit)
+                 : (level > 0 ? level - 1 : 0);
+
     // SR-19: the WOW discrete reads air while the pilot brakes and the main wheel rolls
     // with the (usable) nose wheel: both at low speed or faster, the main wheel at
     // ratio_q10 of the nose wheel or faster (a wheel braked in the air stops at once)

@@ -138,6 +138,12 @@
      (s)->press_dead <= 1 && (s)->wheel_same <= (s)->stuck_periods &&                     \
      (s)->wheel_drop_mmps <= ABS_SPEED_MAX && (s)->wheel_seen <= 1 && (s)->wheel_drop <= 1)
 
+/* SR-20: the count-plausibility monitors' constants and levels */
+#define abs_jerk_ok(s)                                                                    \
+    (4 <= (s)->wheel_jerk_pulses <= 8192 && 4 <= (s)->nose_jerk_pulses <= 8192 &&         \
+     1 <= (s)->jerk_charge <= 64 && 1 <= (s)->jerk_fault_periods <= 20000 &&              \
+     (s)->wheel_jerk <= (s)->jerk_fault_periods && (s)->nose_jerk <= (s)->jerk_fault_periods)
+
 #define abs_state_ok(s)                                                                   \
     ((s)->initialized == 1 && abs_scaling_ok(s) && abs_rates_ok(s) &&                     \
      (s)->head < ABS_RING_SIZE && (s)->last_wheel_pulses <= (s)->wheel_max_pulses &&      \
@@ -146,6 +152,7 @@
      (s)->reapply_target_dac <= ABS_DAC_MAX && (s)->hold_left <= (s)->hold_periods &&     \
      (s)->wow <= 1 && (s)->spun_up <= 1 && (s)->decel_flag <= 1 && (s)->slip_flag <= 1 && \
      (s)->lock_flag <= 1 && (s)->recovering <= 1 && (s)->modulating <= 1 &&               \
-     1 <= (s)->situation <= 10 && abs_nose_ok(s) && abs_wheel_ok(s) && abs_fmea_ok(s))
+     1 <= (s)->situation <= 10 && abs_nose_ok(s) && abs_wheel_ok(s) && abs_fmea_ok(s) &&   \
+     abs_jerk_ok(s))
 
 #endif /* SKIDPROOF_ABS_STATE_LOGIC_H */

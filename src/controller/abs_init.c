@@ -268,6 +268,36 @@ static uint32_t drop_speed(uint64_t dropout_mmps2, uint64_t n, uint64_t t_us)
     return (uint32_t)((dropout_mmps2 * n * t_us) / US_PER_S);
 }
 
+/* SR-20: the largest second difference of a count that a wheel can show
+ * with this sensor: jerk x T^3 in pulses plus 4, the counter's quantization
+ * (a count is the difference of two floors of the tooth angle, so its
+ * second difference is off by less than 4). jerk x T^2 / 1e6 first, so that
+ * every product fits 64 bits (at most 1e11 x 1e4 x 4096); the quotient is at
+ * most 4.1e18 / 6.28e14 = 6519. */
+/*@ requires 1000000 <= jerk <= 1000000000 && 500 <= t_us <= 10000;
+    requires 1 <= ppr <= 4096 && 100 <= r_mm <= 2000;
+    assigns \nothing;
+    ensures \result == 4 + ((jerk * t_us * t_us / 1000000) * t_us * ppr) / (1000000 * TWO_PI_E6 * r_mm);
+    ensures 4 <= \result <= 8192;
+*/
+static uint32_t jerk_pulses(uint64_t jerk, uint64_t ppr, uint64_t r_mm, uint64_t t_us)
+{
+    //@ assert jerk * t_us <= 1000000000 * 10000;
+    //@ assert jerk * t_us * t_us <= 1000000000 * 10000 * 10000;
+    const uint64_t a = (jerk * t_us * t_us) / US_PER_S;
+    //@ assert a <= 100000000000;
+    //@ assert a * t_us <= 100000000000 * 10000;
+    //@ assert a * t_us * ppr <= 100000000000 * 10000 * 4096;
+    const uint64_t num = a * t_us * ppr;
+    //@ assert 628318500000000 <= US_PER_S * TWO_PI_E6 * r_mm <= 12566370000000000;
+    const uint64_t den = US_PER_S * TWO_PI_E6 * r_mm;
+    const uint64_t q = num / den;
+    //@ assert q * den <= num;
+    //@ assert q * 628318500000000 <= q * den;
+    //@ assert q <= 6519;
+    return (uint32_t)(4u + q);
+}
+
 /* Derives every per-period constant of valid parameters into *s: pulse
  * limits, window sums, speed scales, the deceleration constant, the rates,
  * the pressure scale and the period counts. ABS_PARAM_SCALING if the sensor
@@ -284,7 +314,8 @@ static uint32_t drop_speed(uint64_t dropout_mmps2, uint64_t n, uint64_t t_us)
             s->ref_ramp_mmps, s->press_scale_q12, s->drop_q8, s->release_q8, s->reapply_q8,
             s->apply_q8, s->spinup_periods, s->hold_periods, s->ref_fault_ramp_mmps,
             s->nose_dead_periods, s->wheel_dead_periods, s->stuck_periods, s->wow_dead_periods,
-            s->press_fault_periods, s->press_tol_dac, s->wheel_drop_mmps;
+            s->press_fault_periods, s->press_tol_dac, s->wheel_drop_mmps, s->wheel_jerk_pulses,
+            s->nose_jerk_pulses, s->jerk_charge, s->jerk_fault_periods;
     ensures \result == ABS_PARAM_OK || \result == ABS_PARAM_SCALING || \result == ABS_PARAM_QUANT;
     ensures \result == ABS_PARAM_OK ==>
               abs_quant_ok_old(s->wheel_decel_k, s->wheel_scale_q8, s->nose_scale_q8, p);
@@ -299,6 +330,19 @@ static uint32_t drop_speed(uint64_t dropout_mmps2, uint64_t n, uint64_t t_us)
     ensures SR_15_drop_speed: \result == ABS_PARAM_OK ==> s->wheel_drop_mmps <= 1600000 &&
               s->wheel_drop_mmps ==
                 \old(p->wheel_dropout_mmps2 * p->window_periods * p->io.period_us / 1000000);
+    ensures SR_20_jump_bounds: \result == ABS_PARAM_OK ==>
+              s->wheel_jerk_pulses == \old(4 + ((p->wheel_jerk_mmps3 * p->io.period_us * p->io.period_us / 1000000)
+                                               * p->io.period_us * p->io.wheel_pulses_per_rev) /
+                                              (1000000 * TWO_PI_E6 * p->io.wheel_radius_mm)) &&
+              s->nose_jerk_pulses == \old(4 + ((p->nose_jerk_mmps3 * p->io.period_us * p->io.period_us / 1000000)
+                                              * p->io.period_us * p->io.nose_pulses_per_rev) /
+                                             (1000000 * TWO_PI_E6 * p->io.nose_radius_mm));
+    ensures SR_20_monitor_constants: \result == ABS_PARAM_OK ==>
+              s->jerk_charge == \old(p->jerk_charge) &&
+              s->jerk_fault_periods == \old(p->jerk_charge * p->jerk_fault_jumps);
+    ensures \result == ABS_PARAM_OK ==> 4 <= s->wheel_jerk_pulses <= 8192 &&
+              4 <= s->nose_jerk_pulses <= 8192 && 1 <= s->jerk_charge <= 64 &&
+              1 <= s->jerk_fault_periods <= 20000;
 */
 static int derive_constants(abs_state_t *s, const abs_params_t *p)
 {
@@ -340,6 +384,13 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
     /* SR-17: at most 10000 kPa x 4095 / 1000 kPa = 40950 counts */
     const uint32_t press_tol = ((uint32_t)p->press_fault_kpa * ABS_DAC_MAX) / p->io.supply_kpa;
     const uint32_t dspeed = drop_speed(p->wheel_dropout_mmps2, n, t);
+    const uint32_t wjerk = jerk_pulses(p->wheel_jerk_mmps3, p->io.wheel_pulses_per_rev,
+                                       p->io.wheel_radius_mm, t);
+    const uint32_t njerk = jerk_pulses(p->nose_jerk_mmps3, p->io.nose_pulses_per_rev,
+                                       p->io.nose_radius_mm, t);
+    const uint16_t charge = p->jerk_charge;
+    //@ assert 2 <= charge * p->jerk_fault_jumps <= 6400;
+    const uint32_t jerk_fault = (uint32_t)charge * p->jerk_fault_jumps;
     //@ assert fault_ramp <= ramp;
     //@ assert nose_dead >= 1 && wheel_dead >= 1;
     //@ assert stuck >= 1 && wow_dead >= 1 && press_fault >= 1 && press_tol <= 40950;
@@ -370,6 +421,10 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
     s->press_fault_periods = (uint16_t)press_fault;
     s->press_tol_dac = (uint16_t)press_tol;
     s->wheel_drop_mmps = dspeed;
+    s->wheel_jerk_pulses = (uint16_t)wjerk;
+    s->nose_jerk_pulses = (uint16_t)njerk;
+    s->jerk_charge = charge;
+    s->jerk_fault_periods = (uint16_t)jerk_fault;
     /*@ assert stored_scaling: s->window == n && s->wheel_max_pulses == wmax &&
                s->nose_max_pulses == nmax && s->wheel_sum_max == wsum &&
                s->nose_sum_max == nsum && s->wheel_scale_q8 == wscale &&
@@ -382,6 +437,8 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
     /*@ assert stored_fmea: s->stuck_periods == stuck && s->wow_dead_periods == wow_dead &&
                s->press_fault_periods == press_fault && s->press_tol_dac == press_tol &&
                s->wheel_drop_mmps == dspeed; */
+    /*@ assert stored_jerk: s->wheel_jerk_pulses == wjerk && s->nose_jerk_pulses == njerk &&
+               s->jerk_charge == charge && s->jerk_fault_periods == jerk_fault; */
     /* refused after the stores so that a refused set still shows the
      * derived steps it was refused for (the host names them in its message) */
     if (quant_ok == 0) {
@@ -398,7 +455,7 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
             s->since_wow, s->wow, s->spun_up, s->decel_flag, s->slip_flag, s->lock_flag,
             s->recovering, s->modulating, s->situation, s->nose_quiet, s->nose_dead,
             s->wheel_bad, s->wheel_dead, s->nose_same, s->wow_bad, s->wow_dead, s->press_bad,
-            s->press_dead, s->wheel_same, s->wheel_seen, s->wheel_drop;
+            s->press_dead, s->wheel_same, s->wheel_seen, s->wheel_drop, s->wheel_jerk, s->nose_jerk;
     ensures \forall integer j; 0 <= j < ABS_RING_SIZE ==> s->wheel_ring[j] == 0 && s->nose_ring[j] == 0;
     ensures s->head == 0 && s->last_wheel_pulses == 0;
     ensures s->wheel_mmps == 0 && s->nose_mmps == 0 && s->ref_mmps == 0 && s->decel_mmps2 == 0;
@@ -410,6 +467,7 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
     ensures s->nose_same == 0 && s->wow_bad == 0 && s->wow_dead == 0 && s->press_bad == 0 &&
             s->press_dead == 0 && s->wheel_same == 0;
     ensures s->wheel_seen == 0 && s->wheel_drop == 0;
+    ensures s->wheel_jerk == 0 && s->nose_jerk == 0;
 */
 static void reset_dynamic(abs_state_t *s)
 {
@@ -453,6 +511,8 @@ static void reset_dynamic(abs_state_t *s)
     s->wheel_same = 0u;
     s->wheel_seen = 0u;
     s->wheel_drop = 0u;
+    s->wheel_jerk = 0u;
+    s->nose_jerk = 0u;
 }
 
 /* SR-11: "invalid parameters are refused at init". */

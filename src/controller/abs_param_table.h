@@ -162,7 +162,32 @@
       "wheel_dropout_mps2", "m/s2", 1000,                                                             \
       "a wheel reading that falls faster than this is a sensor drop-out: only then, or before the "  \
       "wheel first reads spin-up speed, or below the speed at which a drop-out would show, does a "   \
-      "locked reading count towards the SR-15 declaration")
+      "locked reading count towards the SR-15 declaration")                                     \
+    /* SR-20: the second difference of a period's count, c - 2 c1 + c2, is the wheel's jerk x   */ \
+    /* T^3 in pulses plus the counter's quantization (|q| < 4, exact: the count is a difference  */ \
+    /* of floors). Measured without fault: |c - 2 c1 + c2| <= 5 on the braked wheel (the patch  */ \
+    /* entry of hydroplane_on), a drop-out or 2000 Hz of noise gives 100-700 jumps above 7 per   */ \
+    /* second; 400000 m/s^3 is 3 pulses at the defaults (bound 7)                                 */ \
+    X(SPEED, wheel_jerk_mmps3, uint32_t, RANGE, 1000000, 1000000000, NONE, 400000000,                 \
+      "wheel_jerk_mps3", "m/s3", 1000,                                                                \
+      "largest rate of change of the braked wheel's acceleration its sensor count can show; a count " \
+      "whose second difference exceeds it plus the counter's quantization (4 pulses) is a jump")      \
+    /* SR-20: the free-rolling nose wheel's acceleration is the aircraft's (|c - 2 c1 + c2| <= 3  */ \
+    /* measured) except at its touchdown (up to 17 for a few periods, which the charge absorbs)   */ \
+    X(SPEED, nose_jerk_mmps3, uint32_t, RANGE, 1000000, 1000000000, NONE, 10000000,                   \
+      "nose_jerk_mps3", "m/s3", 1000,                                                                 \
+      "the same for the nose-wheel (reference) sensor: its wheel is not braked")                      \
+    /* SR-20: a rate above one jump in 8 periods grows the monitor (touchdown's few jumps do not) */ \
+    X(SPEED, jerk_charge, uint16_t, RANGE, 1, 64, NONE, 8,                                            \
+      "jerk_charge", "-", 1,                                                                          \
+      "periods one implausible count jump adds to the SR-20 monitor, which loses one per period")     \
+    /* SR-20: in jumps, not time: a touchdown's jumps come in a burst of fixed duration, 5-7   */ \
+    /* periods above the bound at 2 ms (40-56 of 96), 3-4 at 10 ms                               */ \
+    X(SPEED, jerk_fault_jumps, uint16_t, RANGE, 2, 100, NONE, 12,                                     \
+      "jerk_fault_jumps", "-", 1,                                                                     \
+      "the SR-20 monitor declares the wheel or nose sensor failed when its level reaches this many "  \
+      "jumps' charge (jerk_charge x jerk_fault_jumps periods: 0.2-0.4 s of a drop-out or 2000 Hz of " \
+      "noise at the defaults)")
 
 /* The I/O configuration (abs_io_config_t, abs_frame.h): the same columns
  * without the INI ones (the simulator derives these from the aircraft and

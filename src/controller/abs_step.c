@@ -143,6 +143,8 @@ typedef struct abs_decision {
     uint16_t wheel_same;   /* SR-18 monitor: periods repeating a non-zero wheel count, saturating */
     uint8_t wheel_seen;    /* SR-15: the wheel has read spin-up speed since touchdown */
     uint8_t wheel_drop;    /* SR-15: the locked reading began with a drop-out */
+    uint16_t wheel_jerk;   /* SR-20 monitor: leaky count of implausible wheel-count jumps */
+    uint16_t nose_jerk;    /* SR-20 monitor: the same for the nose count */
 } abs_decision_t;
 
 /* Ranges of the decision record after each stage (macros, not predicates,
@@ -163,6 +165,9 @@ typedef struct abs_decision {
     ((d)->nose_same <= (s)->stuck_periods && (d)->wow_bad <= (s)->wow_dead_periods &&  \
      (d)->wow_dead <= 1 && (d)->press_bad <= (s)->press_fault_periods && (d)->press_dead <= 1 && \
      (d)->wheel_same <= (s)->stuck_periods)
+
+#define abs_jerk_mon_ok(d, s)                                                             \
+    ((d)->wheel_jerk <= (s)->jerk_fault_periods && (d)->nose_jerk <= (s)->jerk_fault_periods)
 
 #define abs_mode_ok(d)                                                                    \
     (0 <= (d)->ref_mmps <= ABS_SPEED_MAX && (d)->wow <= 1 && (d)->spun_up <= 1 &&         \
@@ -368,6 +373,69 @@ static void wow_monitor(const abs_state_t *s, const abs_params_t *p, abs_inputs_
     d->wow_dead = dead;
 }
 
+/* SR-20: one monitor's next level. A count c with c1, c2 the two counts
+ * before it jumps implausibly when its second difference is larger in
+ * magnitude than bound: a wheel's count changes its rate of change only as
+ * fast as the wheel's acceleration changes (jerk x T^3 in pulses) plus the
+ * counter's quantization. A jump charges the monitor by charge periods
+ * (saturating at limit) and each other period drains one, so that a few
+ * jumps (a touchdown) leave it low and a rate above one in charge periods,
+ * sustained, fills it. */
+/*@ requires valid <= 1 && 0 <= c <= 4096 && 0 <= c1 <= 4096 && 0 <= c2 <= 4096;
+    requires 4 <= bound <= 8192 && 1 <= charge <= 64 && 1 <= limit <= 20000 && level <= limit;
+    assigns \nothing;
+    ensures \result <= limit;
+    ensures SR_20_leak_rule: \result == abs_leak(abs_count_jump(valid, c, c1, c2, bound), level, charge, limit);
+*/
+static uint16_t jerk_next(uint8_t valid, int32_t c, int32_t c1, int32_t c2, int32_t bound,
+                          uint16_t level, uint16_t charge, uint16_t limit)
+{
+    const int32_t jump = c - 2 * c1 + c2;
+    uint16_t next = (level > 0u) ? (uint16_t)(level - 1u) : 0u;
+    if (valid == 1u && (jump > bound || jump < -bound)) {
+        const uint32_t up = (uint32_t)level + (uint32_t)charge;
+        next = (up < (uint32_t)limit) ? (uint16_t)up : limit;
+    }
+    return next;
+}
+
+/* SR-20: "a speed sensor whose count jumps as no wheel can is declared
+ * failed". A drop-out of a few teeth, or noise pulses, step the count from
+ * one period to the next by more than a wheel's acceleration can change in
+ * a period; each such step also steps the windowed deceleration (3.36 m/s^2
+ * per pulse at the defaults), so that the skid logic releases a wheel that
+ * is not skidding. The counts of the last two periods are ring slots head
+ * and head - 1 (the window reads at most 2N - 1 <= 63 of the 64). */
+/*@ requires \valid_read(s) && \valid_read(v) && \valid(d);
+    requires \separated(d, s) && \separated(d, v);
+    requires s->head < ABS_RING_SIZE && abs_ring_ok(s) && abs_jerk_ok(s);
+    requires s->wheel_max_pulses <= 4096 && s->nose_max_pulses <= 4096;
+    requires abs_measure_ok(d, s->wheel_max_pulses, s->nose_max_pulses);
+    requires v->wheel_valid <= 1 && v->nose_valid <= 1;
+    assigns d->wheel_jerk, d->nose_jerk;
+    ensures abs_jerk_mon_ok(d, s);
+    ensures SR_20_wheel_count: d->wheel_jerk ==
+              abs_leak(abs_count_jump(v->wheel_valid, d->wheel_pulses, s->wheel_ring[s->head],
+                                      s->wheel_ring[(s->head + ABS_RING_SIZE - 1) % ABS_RING_SIZE],
+                                      s->wheel_jerk_pulses),
+                       s->wheel_jerk, s->jerk_charge, s->jerk_fault_periods);
+    ensures SR_20_nose_count: d->nose_jerk ==
+              abs_leak(abs_count_jump(v->nose_valid, d->nose_pulses, s->nose_ring[s->head],
+                                      s->nose_ring[(s->head + ABS_RING_SIZE - 1) % ABS_RING_SIZE],
+                                      s->nose_jerk_pulses),
+                       s->nose_jerk, s->jerk_charge, s->jerk_fault_periods);
+*/
+static void jerk_monitor(const abs_state_t *s, const abs_inputs_t *v, abs_decision_t *d)
+{
+    const uint32_t before = (s->head + ABS_RING_SIZE - 1u) % ABS_RING_SIZE;
+    d->wheel_jerk = jerk_next(v->wheel_valid, d->wheel_pulses, s->wheel_ring[s->head],
+                              s->wheel_ring[before], s->wheel_jerk_pulses, s->wheel_jerk,
+                              s->jerk_charge, s->jerk_fault_periods);
+    d->nose_jerk = jerk_next(v->nose_valid, d->nose_pulses, s->nose_ring[s->head],
+                             s->nose_ring[before], s->nose_jerk_pulses, s->nose_jerk,
+                             s->jerk_charge, s->jerk_fault_periods);
+}
+
 /* SR-14: "a nose sensor that stays silent while the aircraft rolls is
  * declared failed". An in-range count of 0 is also what a good sensor reads
  * before de-rotation, so only silence for nose_dead_periods on the ground,
@@ -377,10 +445,11 @@ static void wow_monitor(const abs_state_t *s, const abs_params_t *p, abs_inputs_
  * at a non-zero value is the other way a reference sensor fails; a rolling
  * toothed wheel's count varies (the pulse fraction carries over), so the
  * last period's non-zero count repeated for stuck_periods on the
- * ground declares the same failure. */
+ * ground declares the same failure, and SR-20's monitor full (jumps). */
 /*@ requires \valid_read(s) && \valid_read(v) && \valid(d);
     requires \separated(d, s) && \separated(d, v);
     requires abs_nose_ok(s);
+    requires 1 <= s->jerk_fault_periods <= 20000 && d->nose_jerk <= s->jerk_fault_periods;
     requires s->head < ABS_RING_SIZE && 1 <= s->stuck_periods <= 20000 &&
              s->nose_same <= s->stuck_periods;
     requires abs_measure_ok(d, s->wheel_max_pulses, s->nose_max_pulses);
@@ -398,9 +467,9 @@ static void wow_monitor(const abs_state_t *s, const abs_params_t *p, abs_inputs_
               d->nose_quiet == (s->nose_quiet < s->nose_dead_periods ? s->nose_quiet + 1 : s->nose_quiet) :
               d->nose_quiet == 0;
     ensures SR_14_latched: s->nose_dead == 1 ==> d->nose_dead == 1;
-    ensures SR_14_SR_18_declared: d->nose_dead == 1 <==>
+    ensures SR_14_SR_18_SR_20_declared: d->nose_dead == 1 <==>
               (s->nose_dead == 1 || d->nose_quiet == s->nose_dead_periods ||
-               d->nose_same == s->stuck_periods);
+               d->nose_same == s->stuck_periods || d->nose_jerk == s->jerk_fault_periods);
     ensures SR_14_fault_bit: d->faults ==
               v->faults + (d->nose_dead == 1 && v->nose_valid == 1 ? ABS_FAULT_NOSE_SENSOR : 0);
     ensures SR_14_fault_bit_set: d->nose_dead == 1 ==> abs_fault_set(d->faults, ABS_FAULT_NOSE_SENSOR);
@@ -426,7 +495,7 @@ static void nose_monitor(const abs_state_t *s, const abs_inputs_t *v, uint32_t s
                                                       : s->nose_same;
     }
     const uint8_t dead = (s->nose_dead == 1u || quiet == s->nose_dead_periods ||
-                          same == s->stuck_periods) ? 1u : 0u;
+                          same == s->stuck_periods || d->nose_jerk == s->jerk_fault_periods) ? 1u : 0u;
     /* an out-of-range count has set the bit already (validate_inputs) */
     uint8_t faults = v->faults;
     if (dead == 1u && v->nose_valid == 1u) {
@@ -739,11 +808,12 @@ static uint16_t wheel_bad_next(const abs_state_t *s, const abs_params_t *p, cons
  * The failure is latched (an intermittent sensor is
  * not trusted again in the same landing): WHEEL fault, antiskid inop, the
  * pedal passes through (manual braking). SR-10: so is an out-of-range
- * count. */
+ * count, and SR-20: a full jump monitor. */
 /*@ requires \valid_read(s) && \valid_read(p) && \valid_read(v) && \valid(d);
     requires \separated(d, s) && \separated(d, p) && \separated(d, v);
     requires 1 <= s->wheel_dead_periods <= 20000 && s->wheel_bad <= s->wheel_dead_periods;
     requires s->wheel_dead <= 1;
+    requires 1 <= s->jerk_fault_periods <= 20000 && d->wheel_jerk <= s->jerk_fault_periods;
     requires s->head < ABS_RING_SIZE && 1 <= s->stuck_periods <= 20000 &&
              s->wheel_same <= s->stuck_periods;
     requires 0 <= d->wheel_pulses <= 4096;
@@ -777,9 +847,10 @@ static uint16_t wheel_bad_next(const abs_state_t *s, const abs_params_t *p, cons
                                      d->wheel_drop, d->wheel_seen, s->wheel_drop_mmps) == 1
                  ? (s->wheel_bad < s->wheel_dead_periods ? s->wheel_bad + 1 : s->wheel_bad) : 0);
     ensures SR_15_latched: s->wheel_dead == 1 ==> d->wheel_dead == 1;
-    ensures SR_10_SR_15_SR_18_declared: d->wheel_dead == 1 <==>
+    ensures SR_10_SR_15_SR_18_SR_20_declared: d->wheel_dead == 1 <==>
               (s->wheel_dead == 1 || d->wheel_bad == s->wheel_dead_periods ||
-               d->wheel_same == s->stuck_periods || v->wheel_valid == 0);
+               d->wheel_same == s->stuck_periods || d->wheel_jerk == s->jerk_fault_periods ||
+               v->wheel_valid == 0);
     ensures SR_15_fault_bit: d->faults ==
               \old(d->faults) + (d->wheel_dead == 1 && v->wheel_valid == 1 ? ABS_FAULT_WHEEL_SENSOR : 0);
     ensures SR_15_fault_bit_set: d->wheel_dead == 1 ==> abs_fault_set(d->faults, ABS_FAULT_WHEEL_SENSOR);
@@ -806,7 +877,8 @@ static void wheel_monitor(const abs_state_t *s, const abs_params_t *p, const abs
      * modulation and the annunciation with every skid (SYS-04: 46-50
      * antiskid_inop changes per rollout, wheel locks between them) */
     const uint8_t dead = (s->wheel_dead == 1u || bad == s->wheel_dead_periods ||
-                          same == s->stuck_periods || v->wheel_valid == 0u) ? 1u : 0u;
+                          same == s->stuck_periods || d->wheel_jerk == s->jerk_fault_periods ||
+                          v->wheel_valid == 0u) ? 1u : 0u;
     /* an out-of-range count has set the bit already (validate_inputs) */
     uint8_t faults = d->faults;
     if (dead == 1u && v->wheel_valid == 1u) {
@@ -1097,14 +1169,15 @@ static void store_counts(abs_state_t *s, uint16_t head, uint16_t wheel, uint16_t
     requires abs_state_ok(s);
     requires abs_decision_ok(d, s->wheel_max_pulses, s->nose_max_pulses, s->hold_periods,
                              s->nose_dead_periods, s->wheel_dead_periods);
-    requires abs_fmea_mon_ok(d, s);
+    requires abs_fmea_mon_ok(d, s) && abs_jerk_mon_ok(d, s);
     assigns s->wheel_ring[d->head], s->nose_ring[d->head], s->head, s->last_wheel_pulses,
             s->wheel_mmps, s->nose_mmps, s->decel_mmps2,
             s->ref_mmps, s->since_wow, s->wow, s->spun_up, s->modulating, s->lock_flag,
             s->decel_flag, s->slip_flag, s->onset_dac, s->recovering, s->hold_left,
             s->reapply_target_dac, s->cmd_q8, s->situation, s->nose_quiet, s->nose_dead,
             s->wheel_bad, s->wheel_dead, s->nose_same, s->wow_bad, s->wow_dead, s->press_bad,
-            s->press_dead, s->wheel_same, s->wheel_seen, s->wheel_drop, *out;
+            s->press_dead, s->wheel_same, s->wheel_seen, s->wheel_drop, s->wheel_jerk, s->nose_jerk,
+            *out;
     // abs_state_ok(s), part by part (one goal for all of it timed out; with
     // the FMEA monitors' stores, initialized on its own too)
     ensures s->initialized == 1;
@@ -1113,6 +1186,7 @@ static void store_counts(abs_state_t *s, uint16_t head, uint16_t wheel, uint16_t
     ensures abs_speeds_ok(s) && abs_nose_ok(s);
     ensures abs_wheel_ok(s);
     ensures abs_fmea_ok(s);
+    ensures abs_jerk_ok(s);
     ensures s->head < ABS_RING_SIZE && s->last_wheel_pulses <= s->wheel_max_pulses &&
             s->cmd_q8 <= ABS_CMD_Q8_MAX && s->onset_dac <= ABS_DAC_MAX &&
             s->reapply_target_dac <= ABS_DAC_MAX && s->hold_left <= s->hold_periods;
@@ -1137,6 +1211,10 @@ static void store_counts(abs_state_t *s, uint16_t head, uint16_t wheel, uint16_t
     ensures s->wheel_bad == \old(d->wheel_bad) && s->wheel_dead == \old(d->wheel_dead);
     ensures s->wheel_seen == \old(d->wheel_seen) && s->wheel_drop == \old(d->wheel_drop) &&
             s->wheel_drop_mmps == \old(s->wheel_drop_mmps);
+    ensures s->wheel_jerk == \old(d->wheel_jerk) && s->nose_jerk == \old(d->nose_jerk) &&
+            s->jerk_fault_periods == \old(s->jerk_fault_periods) &&
+            s->wheel_jerk_pulses == \old(s->wheel_jerk_pulses) &&
+            s->nose_jerk_pulses == \old(s->nose_jerk_pulses) && s->jerk_charge == \old(s->jerk_charge);
     ensures s->nose_mmps == \old(d->nose_mmps) && s->wow == \old(d->wow) &&
             s->spun_up == \old(d->spun_up);
     ensures s->since_wow == \old(d->since_wow) && s->onset_dac == \old(d->onset_dac) &&
@@ -1201,6 +1279,8 @@ static void store_state(abs_state_t *s, abs_output_t *out, const abs_decision_t 
     s->press_dead = n.press_dead;
     s->wheel_seen = n.wheel_seen;
     s->wheel_drop = n.wheel_drop;
+    s->wheel_jerk = n.wheel_jerk;
+    s->nose_jerk = n.nose_jerk;
 }
 
 /* Every stage before store_state reads the state as it was at entry. */
@@ -1212,6 +1292,7 @@ void abs_step(abs_state_t *s, const abs_params_t *p, const abs_frame_t *in, abs_
     measure_speeds(s, v.wheel_pulses, v.nose_pulses, &d);
     pressure_monitor(s, in->brake_pressure_adc, &v, &d);
     wow_monitor(s, p, &v, &d);
+    jerk_monitor(s, &v, &d);
     nose_monitor(s, &v, p->spinup_speed_mmps, &d);
     estimate_reference(s, &v, &d);
     wheel_monitor(s, p, &v, &d);

@@ -109,6 +109,13 @@ typedef struct abs_state {
     uint32_t wheel_drop_mmps;    /* reference speed below which a drop-out cannot show as one */
     uint8_t wheel_seen;          /* the wheel has read spin-up speed since touchdown */
     uint8_t wheel_drop;          /* the present locked reading began with a drop-out */
+    /* SR-20 count plausibility: the second difference of the counts */
+    uint16_t wheel_jerk_pulses;  /* largest |c - 2 c1 + c2| a wheel count can show, pulses */
+    uint16_t nose_jerk_pulses;   /* the same for the nose-wheel count */
+    uint16_t jerk_charge;        /* periods one implausible jump adds to a monitor */
+    uint16_t jerk_fault_periods; /* monitor level that declares the sensor failed */
+    uint16_t wheel_jerk;         /* wheel monitor level, 0..jerk_fault_periods (leaky count) */
+    uint16_t nose_jerk;          /* nose monitor level, 0..jerk_fault_periods */
 } abs_state_t;
 
 #include "../../spec/abs_state_logic.h"
@@ -190,10 +197,13 @@ const char *abs_param_error_text(int code);
               s->nose_dead == 0 && s->wheel_dead == 0 && s->wow_dead == 0 && s->press_dead == 0) ==>
               out->faults == 0;
     ensures SR_14_latched: \old(s->nose_dead) == 1 ==> s->nose_dead == 1;
-    ensures SR_14_SR_18_declared_when_silent_or_stuck: \old(s->nose_dead) == 0 && s->nose_dead == 1 ==>
+    ensures SR_14_SR_18_SR_20_declared_when_silent_stuck_or_jumping:
+              \old(s->nose_dead) == 0 && s->nose_dead == 1 ==>
               (s->nose_quiet == s->nose_dead_periods && \old(in->nose_pulses) == 0) ||
               (s->nose_same == s->stuck_periods && \old(in->nose_pulses) != 0 &&
-               \old(in->nose_pulses) == \old(s->nose_ring[s->head]));
+               \old(in->nose_pulses) == \old(s->nose_ring[s->head])) ||
+              s->nose_jerk == s->jerk_fault_periods;
+    ensures SR_20_nose_declared: s->nose_jerk == s->jerk_fault_periods ==> s->nose_dead == 1;
     ensures SR_14_pulse_resets: \old(in->nose_pulses) != 0 ==> s->nose_quiet == 0;
     ensures SR_14_fault_discrete: s->nose_dead == 1 ==> abs_fault_set(out->faults, ABS_FAULT_NOSE_SENSOR);
     ensures SR_14_fault_ramp: s->nose_dead == 1 ==> s->ref_mmps >= \old(s->ref_mmps) - s->ref_fault_ramp_mmps;
@@ -227,9 +237,22 @@ const char *abs_param_error_text(int code);
                                                     \old(p->lock_enter_ratio_q10)),
                              \old(s->wheel_drop), s->decel_mmps2, \old(p->wheel_dropout_mmps2));
     ensures SR_15_latched: \old(s->wheel_dead) == 1 ==> s->wheel_dead == 1;
-    ensures SR_10_SR_15_SR_18_declared: s->wheel_dead == 1 <==>
+    ensures SR_10_SR_15_SR_18_SR_20_declared: s->wheel_dead == 1 <==>
               (\old(s->wheel_dead) == 1 || s->wheel_bad == s->wheel_dead_periods ||
-               s->wheel_same == s->stuck_periods || \old(in->wheel_pulses) > s->wheel_max_pulses);
+               s->wheel_same == s->stuck_periods || s->wheel_jerk == s->jerk_fault_periods ||
+               \old(in->wheel_pulses) > s->wheel_max_pulses);
+    ensures SR_20_wheel_count: s->wheel_jerk ==
+              abs_leak(abs_count_jump(\old(in->wheel_pulses) <= s->wheel_max_pulses ? 1 : 0,
+                                      \old(in->wheel_pulses), \old(s->wheel_ring[s->head]),
+                                      \old(s->wheel_ring[(s->head + ABS_RING_SIZE - 1) % ABS_RING_SIZE]),
+                                      s->wheel_jerk_pulses),
+                       \old(s->wheel_jerk), s->jerk_charge, s->jerk_fault_periods);
+    ensures SR_20_nose_count: s->nose_jerk ==
+              abs_leak(abs_count_jump(\old(in->nose_pulses) <= s->nose_max_pulses ? 1 : 0,
+                                      \old(in->nose_pulses), \old(s->nose_ring[s->head]),
+                                      \old(s->nose_ring[(s->head + ABS_RING_SIZE - 1) % ABS_RING_SIZE]),
+                                      s->nose_jerk_pulses),
+                       \old(s->nose_jerk), s->jerk_charge, s->jerk_fault_periods);
     ensures SR_18_wheel_count: s->wheel_same ==
               abs_count(abs_count_repeats(s->wow, \old(in->wheel_pulses) <= s->wheel_max_pulses ? 1 : 0,
                                          \old(in->wheel_pulses), \old(s->wheel_ring[s->head])),

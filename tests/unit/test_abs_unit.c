@@ -94,6 +94,29 @@ static void e_discr_edges_hi(abs_params_t *p)
     p->spinup_accel_mmps2 = 200000u;
     p->wheel_dropout_mmps2 = 5000000u;
 }
+/* SR-20 count-jump monitor parameters, one LSB outside and at each bound */
+static void e_wheel_jerk_lo(abs_params_t *p) { p->wheel_jerk_mmps3 = 999999u; }
+static void e_wheel_jerk_hi(abs_params_t *p) { p->wheel_jerk_mmps3 = 1000000001u; }
+static void e_nose_jerk_lo(abs_params_t *p) { p->nose_jerk_mmps3 = 999999u; }
+static void e_nose_jerk_hi(abs_params_t *p) { p->nose_jerk_mmps3 = 1000000001u; }
+static void e_charge_lo(abs_params_t *p) { p->jerk_charge = 0u; }
+static void e_charge_hi(abs_params_t *p) { p->jerk_charge = 65u; }
+static void e_jumps_lo(abs_params_t *p) { p->jerk_fault_jumps = 1u; }
+static void e_jumps_hi(abs_params_t *p) { p->jerk_fault_jumps = 101u; }
+static void e_jerk_edges_lo(abs_params_t *p)
+{
+    p->wheel_jerk_mmps3 = 1000000u;
+    p->nose_jerk_mmps3 = 1000000u;
+    p->jerk_charge = 1u;
+    p->jerk_fault_jumps = 2u;
+}
+static void e_jerk_edges_hi(abs_params_t *p)
+{
+    p->wheel_jerk_mmps3 = 1000000000u;
+    p->nose_jerk_mmps3 = 1000000000u;
+    p->jerk_charge = 64u;
+    p->jerk_fault_jumps = 100u;
+}
 static void e_scaling(abs_params_t *p) { p->io.wheel_pulses_per_rev = 4096u; p->io.wheel_radius_mm = 100u; p->io.period_us = 10000u; p->sensor_max_mmps = 250000u; }
 /* the nose scale alone beyond 24 bits (one tooth, large wheel, short window) */
 static void e_scaling_nose(abs_params_t *p)
@@ -225,6 +248,16 @@ static void test_SR_11_invalid_parameters_refused(void **state)
     assert_int_equal(init_with(e_dropout_hi), ABS_PARAM_LOCK);
     assert_int_equal(init_with(e_discr_edges_lo), ABS_PARAM_OK);
     assert_int_equal(init_with(e_discr_edges_hi), ABS_PARAM_OK);
+    assert_int_equal(init_with(e_wheel_jerk_lo), ABS_PARAM_SPEED);
+    assert_int_equal(init_with(e_wheel_jerk_hi), ABS_PARAM_SPEED);
+    assert_int_equal(init_with(e_nose_jerk_lo), ABS_PARAM_SPEED);
+    assert_int_equal(init_with(e_nose_jerk_hi), ABS_PARAM_SPEED);
+    assert_int_equal(init_with(e_charge_lo), ABS_PARAM_SPEED);
+    assert_int_equal(init_with(e_charge_hi), ABS_PARAM_SPEED);
+    assert_int_equal(init_with(e_jumps_lo), ABS_PARAM_SPEED);
+    assert_int_equal(init_with(e_jumps_hi), ABS_PARAM_SPEED);
+    assert_int_equal(init_with(e_jerk_edges_lo), ABS_PARAM_OK);
+    assert_int_equal(init_with(e_jerk_edges_hi), ABS_PARAM_OK);
 }
 
 /* A drop rate beyond full scale in one period saturates at 4095 counts
