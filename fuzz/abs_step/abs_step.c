@@ -32,6 +32,9 @@
  *         for the detectors, recomputed here in doubles
  *  SR-13  disarmed or wheel sensor bad => 1E, 2E or 10E, and 10E passes the
  *         demand through unmodulated
+ *  SR-14, SR-15, SR-17..SR-20  declared failures latched, and declared only
+ *         with their count; SR-20's jump monitors equal to their rule,
+ *         recomputed from the frames' counts
  * plus the state ranges of abs_unit.h (speeds 0..ABS_SPEED_MAX, command
  * <= 4095*256, ring head < ABS_RING_SIZE, flags 0/1).
  */
@@ -286,7 +289,27 @@ typedef struct oracle_ctx {
     uint8_t wheel_dead; /* ... the wheel sensor (SR-15, SR-18) */
     uint8_t wow_dead;   /* ... the WOW discrete (SR-19) */
     uint8_t press_dead; /* ... the pressure loop (SR-17) */
+    /* SR-20: the counts the ring holds for the last two periods, the last
+     * valid wheel count, and the monitor levels by their rule */
+    uint16_t wheel_c1, wheel_c2, nose_c1, nose_c2, last_wheel;
+    uint16_t wheel_lvl, nose_lvl;
 } oracle_ctx_t;
+
+/* SR-20: a valid count's second difference beyond the bound */
+static int count_jumps(int valid, int c, int c1, int c2, int bound)
+{
+    const int j = c - 2 * c1 + c2;
+    return valid && (j > bound || j < -bound);
+}
+
+/* SR-20: the leaky level: charge per jump (saturating), drain one */
+static uint16_t leak_level(int jump, uint16_t level, uint16_t charge, uint16_t limit)
+{
+    if (jump) {
+        return (uint16_t)((uint32_t)level + charge < limit ? level + charge : limit);
+    }
+    return (uint16_t)(level > 0u ? level - 1u : 0u);
+}
 
 FUZZ_ORACLE static void check_step(oracle_ctx_t *o, const abs_state_t *s, const abs_frame_t *f,
                        const abs_output_t *out, unsigned step)
@@ -354,18 +377,32 @@ FUZZ_ORACLE static void check_step(oracle_ctx_t *o, const abs_state_t *s, const 
     if (o->nose_dead == 1u && s->nose_dead != 1u) {
         fail("SR-14 nose-sensor failure not latched", step);
     }
+    o->wheel_lvl = leak_level(count_jumps(wheel_ok, f->wheel_pulses, o->wheel_c1, o->wheel_c2,
+                                          s->wheel_jerk_pulses),
+                              o->wheel_lvl, s->jerk_charge, s->jerk_fault_periods);
+    o->nose_lvl = leak_level(count_jumps(nose_ok, f->nose_pulses, o->nose_c1, o->nose_c2,
+                                         s->nose_jerk_pulses),
+                             o->nose_lvl, s->jerk_charge, s->jerk_fault_periods);
+    if (s->wheel_jerk != o->wheel_lvl || s->nose_jerk != o->nose_lvl) {
+        fail("SR-20 jump monitor level differs from its rule", step);
+    }
     if (o->nose_dead == 0u && s->nose_dead == 1u &&
         !(f->nose_pulses == 0u && s->nose_quiet == s->nose_dead_periods) &&
-        !(f->nose_pulses != 0u && s->nose_same == s->stuck_periods)) {
-        fail("SR-14/SR-18 nose sensor declared failed without silence or a stuck count", step);
+        !(f->nose_pulses != 0u && s->nose_same == s->stuck_periods) &&
+        s->nose_jerk != s->jerk_fault_periods) {
+        fail("SR-14/SR-18/SR-20 nose sensor declared failed without silence, a stuck count or jumps", step);
+    }
+    if ((s->nose_jerk == s->jerk_fault_periods && s->nose_dead != 1u) ||
+        (s->wheel_jerk == s->jerk_fault_periods && s->wheel_dead != 1u)) {
+        fail("SR-20 full jump monitor without the declaration", step);
     }
     if ((o->wheel_dead == 1u && s->wheel_dead != 1u) || (o->wow_dead == 1u && s->wow_dead != 1u) ||
         (o->press_dead == 1u && s->press_dead != 1u)) {
         fail("SR-15/SR-17/SR-19 declared failure not latched", step);
     }
     if (o->wheel_dead == 0u && s->wheel_dead == 1u && wheel_ok && s->wheel_bad != s->wheel_dead_periods &&
-        s->wheel_same != s->stuck_periods) {
-        fail("SR-15/SR-18 wheel sensor declared failed without its count", step);
+        s->wheel_same != s->stuck_periods && s->wheel_jerk != s->jerk_fault_periods) {
+        fail("SR-15/SR-18/SR-20 wheel sensor declared failed without its count", step);
     }
     if (!wheel_ok && s->wheel_dead != 1u) {
         fail("SR-10 out-of-range wheel count not latched", step);
@@ -382,6 +419,12 @@ FUZZ_ORACLE static void check_step(oracle_ctx_t *o, const abs_state_t *s, const 
     o->wheel_dead = s->wheel_dead;
     o->wow_dead = s->wow_dead;
     o->press_dead = s->press_dead;
+    /* the ring holds the validated counts: the last good wheel count, 0 for a bad nose count */
+    o->last_wheel = wheel_ok ? f->wheel_pulses : o->last_wheel;
+    o->wheel_c2 = o->wheel_c1;
+    o->wheel_c1 = o->last_wheel;
+    o->nose_c2 = o->nose_c1;
+    o->nose_c1 = nose_ok ? f->nose_pulses : 0u;
     o->last_wow = wow;
     o->prev_dac = v;
 }
@@ -448,7 +491,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (rc != ABS_PARAM_OK) {
         return 0;
     }
-    oracle_ctx_t o = {0u, 0u, 0u, 0u, 0u, 0u};
+    oracle_ctx_t o;
+    memset(&o, 0, sizeof o);
     unsigned step = 0u;
     while (fb_left(&b) > 0u && step < MAX_STEPS) {
         abs_frame_t f;

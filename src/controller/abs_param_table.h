@@ -165,10 +165,11 @@
       "locked reading count towards the SR-15 declaration")                                     \
     /* SR-20: the second difference of a period's count, c - 2 c1 + c2, is the wheel's jerk x   */ \
     /* T^3 in pulses plus the counter's quantization (|q| < 4, exact: the count is a difference  */ \
-    /* of floors). Measured without fault: |c - 2 c1 + c2| <= 5 on the braked wheel (the patch  */ \
-    /* entry of hydroplane_on), a drop-out or 2000 Hz of noise gives 100-700 jumps above 7 per   */ \
-    /* second; 400000 m/s^3 is 3 pulses at the defaults (bound 7)                                 */ \
-    X(SPEED, wheel_jerk_mmps3, uint32_t, RANGE, 1000000, 1000000000, NONE, 400000000,                 \
+    /* of floors). Measured without fault: |c - 2 c1 + c2| <= 3 on the braked wheel, 5 once (the */ \
+    /* patch edge of hydroplane_on); 100000 m/s^3 (0.9 pulse at 2 ms) leaves the bound at 4. At  */ \
+    /* 400000 (bound 7) 1000-1600 Hz of noise went undeclared at up to 2.08 x ideal on dry; at   */ \
+    /* 100000 no undeclared rate of noise or drop-outs measured costs more than 1.17 x           */ \
+    X(SPEED, wheel_jerk_mmps3, uint32_t, RANGE, 1000000, 1000000000, NONE, 100000000,                 \
       "wheel_jerk_mps3", "m/s3", 1000,                                                                \
       "largest rate of change of the braked wheel's acceleration its sensor count can show; a count " \
       "whose second difference exceeds it plus the counter's quantization (4 pulses) is a jump")      \

@@ -15,7 +15,8 @@
  * (1E for the whole roll, not stopped), a transducer reading 0 (x1.44 on
  * wet), a valve stuck closed (no braking, no fault) and a wheel count stuck
  * from 0.5 s on snow (not stopped, no fault). Each is run here with its
- * fault injected by a [faults] key on a default scenario.
+ * fault injected by a [faults] key on a default scenario. SR-20 closes
+ * drop-outs and noise on both speed sensors (x1.5-1.8, unannunciated).
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -181,6 +182,49 @@ static void test_SR_17_valve_stuck_closed_annunciated(void **state)
     assert_int_equal(f.stopped, 0);
 }
 
+/* SR-20: drop-outs of the main-wheel sensor (0.5 ms at 50 ms mean gaps)
+ * from 5 s on wet; before: 1508.0 m (x1.75), unannunciated (spurious 4E
+ * releases). Measured: WHEEL after 0.552 s, 1048.5 m, manual braking from
+ * then on (abs=off throughout: 1108.1 m). */
+static void test_SR_20_wheel_sensor_dropouts_wet(void **state)
+{
+    (void)state;
+    sim_summary_t f, n, off;
+    run_with_fault("scenarios/wet_on.ini", "main_sensor_dropout_time_s", 5.0, &f, &n);
+    check_declared("wheel drop-outs, wet, 5 s", &f, &n, ABS_FAULT_WHEEL_SENSOR, 1.0, 0.0);
+    test_run_scenario_as("scenarios/wet_on.ini", SIM_ABS_OFF, &off);
+    assert_int_equal(f.stopped, 1);
+    assert_true(f.stop_distance_m <= 1.01 * off.stop_distance_m);
+}
+
+/* SR-20: 2000 Hz of noise pulses on the main-wheel sensor from 0.5 s on
+ * wet; before: 1538.7 m (x1.78), unannunciated. Measured: WHEEL after
+ * 0.090 s, 1108.1 m (as abs=off). */
+static void test_SR_20_wheel_sensor_noise_wet(void **state)
+{
+    (void)state;
+    sim_summary_t f, n, off;
+    run_with_fault("scenarios/wet_on.ini", "main_sensor_noise_time_s", 0.5, &f, &n);
+    check_declared("wheel noise, wet, 0.5 s", &f, &n, ABS_FAULT_WHEEL_SENSOR, 1.0, 0.0);
+    test_run_scenario_as("scenarios/wet_on.ini", SIM_ABS_OFF, &off);
+    assert_int_equal(f.stopped, 1);
+    assert_true(f.stop_distance_m <= 1.01 * off.stop_distance_m);
+}
+
+/* SR-20: 2000 Hz of noise on the nose (reference) sensor from 5 s on dry;
+ * before: 830.8 m (x1.53), unannunciated (the reference, a maximum, rides
+ * the noise: apparent slip). Measured: NOSE after 0.044 s, 617.7 m (x1.137:
+ * the reference on SR-14's fault ramp), antiskid kept, no lock. */
+static void test_SR_20_nose_sensor_noise_dry(void **state)
+{
+    (void)state;
+    sim_summary_t f, n;
+    run_with_fault("scenarios/dry_on.ini", "nose_sensor_noise_time_s", 5.0, &f, &n);
+    check_declared("nose noise, dry, 5 s", &f, &n, ABS_FAULT_NOSE_SENSOR, 0.1, 1.16);
+    assert_true(f.first_inop_time_s < 0.0);
+    assert_int_equal(f.wheels_locked, 0);
+}
+
 /* SR-11: a control period inside the documented range whose one-count
  * deceleration swamps decel_enter (0.5 ms: 53.7 m/s2 per pulse) is refused
  * at load, naming the key; before, the unit accepted it and barely braked
@@ -214,6 +258,9 @@ int main(void)
         cmocka_unit_test(test_SR_18_stuck_nose_count_wet),
         cmocka_unit_test(test_SR_18_stuck_wheel_count_snow),
         cmocka_unit_test(test_SR_19_wow_stuck_air_dry),
+        cmocka_unit_test(test_SR_20_wheel_sensor_dropouts_wet),
+        cmocka_unit_test(test_SR_20_wheel_sensor_noise_wet),
+        cmocka_unit_test(test_SR_20_nose_sensor_noise_dry),
     };
     return cmocka_run_group_tests_name("fault_safe_states", tests, NULL, NULL);
 }

@@ -57,7 +57,7 @@ static void test_SR_20_bounds_derived_from_the_physics(void **state)
     rig_init(&r);
     assert_int_equal(r.s.wheel_jerk_pulses, expected_bound(r.p.wheel_jerk_mmps3 * 1e-3, 0.56, 4096.0));
     assert_int_equal(r.s.nose_jerk_pulses, expected_bound(r.p.nose_jerk_mmps3 * 1e-3, 0.34, 4096.0));
-    assert_int_equal(r.s.wheel_jerk_pulses, 7u); /* 400000 m/s^3: 3.7 pulses + 4 */
+    assert_int_equal(r.s.wheel_jerk_pulses, 4u); /* 100000 m/s^3: 0.9 pulse + 4 */
     assert_int_equal(r.s.nose_jerk_pulses, 4u);  /* quantization only */
     assert_int_equal(r.s.jerk_charge, r.p.jerk_charge);
     assert_int_equal(r.s.jerk_fault_periods, r.p.jerk_charge * r.p.jerk_fault_jumps);
