@@ -29,11 +29,15 @@
     // SR-04: the spin-up latch (cleared airborne, set once up to speed or timed out)
     logic integer abs_spinup(integer wow, integer spun_up, integer since, integer timeout,
                              integer wheel, integer ref, integer speed, integer ratio_q10,
-                             integer decel, integer accel) =
+                             integer decel, integer accel, integer nose_rolling) =
       wow == 0 ? 0 :
       (spun_up != 0 || since >= timeout ||
-       (wheel >= speed && wheel * 1024 >= ratio_q10 * ref && decel >= -accel)
+       ((wheel >= speed || nose_rolling == 1) && wheel * 1024 >= ratio_q10 * ref && decel >= -accel)
          ? 1 : 0);
+
+    // SR-04: a usable nose-wheel speed at low_speed or faster (the nose wheel turns)
+    logic integer abs_nose_rolling(integer nose_valid, integer nose_dead, integer nose, integer low) =
+      nose_valid == 1 && nose_dead == 0 && nose >= low ? 1 : 0;
 
     // reference speed: max(wheel, last - ramp, nose if usable)
     logic integer abs_ref(integer last, integer ramp, integer wheel, integer nose,

@@ -548,8 +548,15 @@ static uint16_t next_since_wow(uint8_t wow, uint16_t since)
 }
 
 /* Touchdown protection (1E, 2E): the spin-up latch is cleared while airborne
- * and set once the wheel is up to speed or the spin-up time has run out. */
-/*@ requires wow <= 1 && spun_up <= 1;
+ * and set once the wheel is up to speed or the spin-up time has run out.
+ * Up to speed: synchronous with the reference and no longer accelerating,
+ * at spinup_speed or faster, or at any speed once the nose wheel turns
+ * (nose_rolling): the reference is then the nose wheel's, not the wheel's
+ * own, so a wheel at its ratio has spun up. At touchdown the main wheel has
+ * spun up before the nose wheel comes down; after a unit reset on the
+ * ground below spinup_speed it would otherwise wait for the timeout with the
+ * brakes released (FM-36: 3 s withheld at 6-15 m/s). */
+/*@ requires wow <= 1 && spun_up <= 1 && nose_rolling <= 1;
     requires 0 <= wheel <= ABS_SPEED_MAX && 0 <= ref <= ABS_SPEED_MAX;
     requires ratio_q10 <= 1024 && speed_mmps <= 60000 && accel_mmps2 <= 200000;
     assigns \nothing;
@@ -557,11 +564,12 @@ static uint16_t next_since_wow(uint8_t wow, uint16_t since)
     ensures wow == 0 ==> \result == 0;
     ensures wow == 1 && spun_up == 1 ==> \result == 1;
     ensures SR_04_spinup_rule: \result == abs_spinup(wow, spun_up, since, timeout_periods, wheel, ref,
-                                                     speed_mmps, ratio_q10, decel, accel_mmps2);
+                                                     speed_mmps, ratio_q10, decel, accel_mmps2,
+                                                     nose_rolling);
 */
 static uint8_t spinup_latch(uint8_t wow, uint8_t spun_up, uint16_t since, uint16_t timeout_periods,
                             int32_t wheel, int32_t ref, uint32_t speed_mmps, uint16_t ratio_q10,
-                            int32_t decel, uint32_t accel_mmps2)
+                            int32_t decel, uint32_t accel_mmps2, uint8_t nose_rolling)
 {
     if (wow == 0u) {
         return 0u;
@@ -571,8 +579,8 @@ static uint8_t spinup_latch(uint8_t wow, uint8_t spun_up, uint16_t since, uint16
      * itself, and braking a half spun-up wheel leaves a reference that a deep
      * skid on a low-friction runway drags down with it */
     if (spun_up != 0u || since >= timeout_periods ||
-        (wheel >= (int32_t)speed_mmps && wheel * 1024 >= (int32_t)ratio_q10 * ref &&
-         decel >= -(int32_t)accel_mmps2)) {
+        ((wheel >= (int32_t)speed_mmps || nose_rolling != 0u) &&
+         wheel * 1024 >= (int32_t)ratio_q10 * ref && decel >= -(int32_t)accel_mmps2)) {
         return 1u;
     }
     return 0u;
@@ -911,7 +919,9 @@ static void wheel_monitor(const abs_state_t *s, const abs_params_t *p, const abs
     check ensures SR_04_spinup: d->spun_up == abs_spinup(v->wow, s->spun_up, d->since_wow, s->spinup_periods,
                                                    d->wheel_mmps, d->ref_mmps, p->spinup_speed_mmps,
                                                    p->spinup_ratio_q10, d->decel_mmps2,
-                                                   p->spinup_accel_mmps2);
+                                                   p->spinup_accel_mmps2,
+                                                   abs_nose_rolling(v->nose_valid, d->nose_dead,
+                                                                    d->nose_mmps, p->low_speed_mmps));
     ensures SR_13_SR_15_passthrough: d->passthrough ==
               (v->armed == 0 || v->wheel_valid == 0 || d->wheel_dead == 1 ||
                d->ref_mmps < p->low_speed_mmps ? 1 : 0);
@@ -939,9 +949,11 @@ static void decide_mode(const abs_state_t *s, const abs_params_t *p, const abs_i
     const int32_t wheel = d->wheel_mmps;
     const int32_t ref = d->ref_mmps;
     const uint16_t since_wow = next_since_wow(v->wow, s->since_wow);
+    const uint8_t nose_rolling = (v->nose_valid != 0u && d->nose_dead == 0u &&
+                                  d->nose_mmps >= (int32_t)p->low_speed_mmps) ? 1u : 0u;
     const uint8_t spun_up = spinup_latch(v->wow, s->spun_up, since_wow, s->spinup_periods, wheel,
                                          ref, p->spinup_speed_mmps, p->spinup_ratio_q10,
-                                         d->decel_mmps2, p->spinup_accel_mmps2);
+                                         d->decel_mmps2, p->spinup_accel_mmps2, nose_rolling);
     /* SR-13, SR-15: manual braking when the unit cannot or must not modulate */
     const uint8_t passthrough = (v->armed == 0u || v->wheel_valid == 0u || d->wheel_dead != 0u ||
                                  ref < (int32_t)p->low_speed_mmps) ? 1u : 0u;

@@ -218,9 +218,52 @@ static void test_SR_15_never_spun_up_declared(void **state)
     assert_int_equal(q.s.wheel_seen, 0u);
 }
 
+/* SR-04, FM-36: a unit reset on the ground below spinup_speed (10 m/s,
+ * both wheels turning) spins up as soon as both windows hold the wheel
+ * synchronous with the nose wheel: the reference is the nose wheel's, not
+ * the wheel's own. Before, 2E held the brakes released for the whole
+ * spin-up timeout (3 s; wet, reset at 20 s: SYS-02 violated, x1.043). */
+static void test_SR_04_reset_below_spinup_speed_with_the_nose_wheel_turning(void **state)
+{
+    (void)state;
+    rig_t r;
+    rig_init(&r); /* the reset: a fresh state, on the ground at 10 m/s */
+    int spun = -1;
+    for (int i = 0; i < 100 && spun < 0; i++) {
+        const double v = 10.0 - 2.0 * PERIOD_S * i; /* slowing with the aircraft */
+        rig_step(&r, v, v, 1023u, 1u, 1u);
+        if (r.s.spun_up == 1u) {
+            spun = i;
+        }
+    }
+    assert_true(r.s.wheel_mmps < (int32_t)r.p.spinup_speed_mmps);
+    assert_true(spun >= 0 && spun <= 2 * (int)r.s.window + 2);
+}
+
+/* ... and without the nose wheel (not turning, as before its touchdown, or
+ * failed) a wheel below spinup_speed still waits for the timeout: it could
+ * be a wheel still spinning up, which is then its own reference. */
+static void test_SR_04_below_spinup_speed_without_the_nose_wheel_waits(void **state)
+{
+    (void)state;
+    rig_t r;
+    rig_init(&r);
+    int spun = -1;
+    const int timeout = (int)r.s.spinup_periods;
+    for (int i = 0; i < timeout + 5 && spun < 0; i++) {
+        rig_step(&r, 10.0 - 2.0 * PERIOD_S * i, 0.0, 1023u, 1u, 1u);
+        if (r.s.spun_up == 1u) {
+            spun = i;
+        }
+    }
+    assert_true(spun >= timeout - 2);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_SR_04_reset_below_spinup_speed_with_the_nose_wheel_turning),
+        cmocka_unit_test(test_SR_04_below_spinup_speed_without_the_nose_wheel_waits),
         cmocka_unit_test(test_SR_04_spinup_waits_until_the_wheel_stops_accelerating),
         cmocka_unit_test(test_SR_04_slow_spinup_counts_at_spinup_speed),
         cmocka_unit_test(test_SR_15_wheel_stopped_on_a_patch_not_declared),
