@@ -63,17 +63,19 @@ PROOF_controller_FLAGS := -cpp-extra-args="-Isrc/controller -Ispec"
 # goal's cache key changes with the function selection (its string table is
 # a global that the selection keeps or drops). With the monitors in "init"
 # as well, that lane took 379 s.
-# Order = start order under make -j2: the longest part (state, 322 s in the
-# fresh-clone replay) shares its lane with init (110 s), stages (183 s) with
-# rest (165 s): 432 s for the module instead of 458 s with stages, init and
-# rest on one lane.
-PROOF_controller_PARTS := state stages rest init lemmas
+# Order = start order under make -j2: the longest part (state) starts
+# first, init follows the shortest (stages), rest the one that ends first.
+# With SR-20 (replay, 2026-12-20): state 291 s, stages 125 s, init 189 s,
+# rest 164 s; state then rest and stages then init: about 455 s, against
+# 480 s with rest after stages.
+PROOF_controller_PARTS := state stages init rest lemmas
 PROOF_controller_NOLET := decide_command decide_mode validate_inputs decide_recovery
 PROOF_controller_STATE := store_state abs_step measure_speeds nose_monitor
 PROOF_controller_INIT  := abs_init check_params derive_constants reset_dynamic \
                           check_io speed_params_ok check_thresholds in_range_u32 max_pulses \
                           speed_scale_q8 rate_q8 decel_k press_scale scaling_fits quant_fits \
-                          periods_of_ms ramp_per_period drop_speed jerk_pulses abs_params_default
+                          periods_of_ms ramp_per_period drop_speed jerk_pulses jerk_fault_level \
+                          abs_params_default
 PROOF_controller_stages_FLAGS := -wp-fct $(call comma_list,$(PROOF_controller_NOLET)) -wp-no-let
 PROOF_controller_state_FLAGS  := -wp-fct $(call comma_list,$(PROOF_controller_STATE))
 PROOF_controller_init_FLAGS   := -wp-fct $(call comma_list,$(PROOF_controller_INIT))

@@ -298,6 +298,18 @@ static uint32_t jerk_pulses(uint64_t jerk, uint64_t ppr, uint64_t r_mm, uint64_t
     return (uint32_t)(4u + q);
 }
 
+/* SR-20: the monitor level that declares a sensor: charge periods per jump
+ * times the jumps (at most 64 x 100). */
+/*@ requires 1 <= charge <= 64 && 2 <= jumps <= 100;
+    assigns \nothing;
+    ensures \result == charge * jumps && 2 <= \result <= 6400;
+*/
+static uint32_t jerk_fault_level(uint32_t charge, uint32_t jumps)
+{
+    //@ assert jumps <= charge * jumps <= 64 * jumps;
+    return charge * jumps;
+}
+
 /* Derives every per-period constant of valid parameters into *s: pulse
  * limits, window sums, speed scales, the deceleration constant, the rates,
  * the pressure scale and the period counts. ABS_PARAM_SCALING if the sensor
@@ -389,8 +401,7 @@ static int derive_constants(abs_state_t *s, const abs_params_t *p)
     const uint32_t njerk = jerk_pulses(p->nose_jerk_mmps3, p->io.nose_pulses_per_rev,
                                        p->io.nose_radius_mm, t);
     const uint16_t charge = p->jerk_charge;
-    //@ assert 2 <= charge * p->jerk_fault_jumps <= 6400;
-    const uint32_t jerk_fault = (uint32_t)charge * p->jerk_fault_jumps;
+    const uint32_t jerk_fault = jerk_fault_level(p->jerk_charge, p->jerk_fault_jumps);
     //@ assert fault_ramp <= ramp;
     //@ assert nose_dead >= 1 && wheel_dead >= 1;
     //@ assert stuck >= 1 && wow_dead >= 1 && press_fault >= 1 && press_tol <= 40950;
