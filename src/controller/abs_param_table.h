@@ -178,12 +178,13 @@
     X(SPEED, nose_jerk_mmps3, uint32_t, RANGE, 1000000, 1000000000, NONE, 10000000,                   \
       "nose_jerk_mps3", "m/s3", 1000,                                                                 \
       "the same for the nose-wheel (reference) sensor: its wheel is not braked")                      \
-    /* SR-20: a rate above one jump in 8 periods grows the monitor (touchdown's few jumps do not) */ \
-    X(SPEED, jerk_charge, uint16_t, RANGE, 1, 64, NONE, 8,                                            \
+    /* SR-20: a rate above one jump in 32 periods grows the monitor. At 8, drop-outs of 0.3-1 ms */ \
+    /* every 100 ms (2-3 jumps each) drained it: undeclared at up to 1.60 x ideal on dry          */ \
+    X(SPEED, jerk_charge, uint16_t, RANGE, 1, 64, NONE, 32,                                           \
       "jerk_charge", "-", 1,                                                                          \
       "periods one implausible count jump adds to the SR-20 monitor, which loses one per period")     \
     /* SR-20: in jumps, not time: a touchdown's jumps come in a burst of fixed duration, 5-7   */ \
-    /* periods above the bound at 2 ms (40-56 of 96), 3-4 at 10 ms                               */ \
+    /* periods above the bound at 2 ms (5-7 of the 12), 3-5 at 10 ms (declared at 5, not at 6)   */ \
     X(SPEED, jerk_fault_jumps, uint16_t, RANGE, 2, 100, NONE, 12,                                     \
       "jerk_fault_jumps", "-", 1,                                                                     \
       "the SR-20 monitor declares the wheel or nose sensor failed when its level reaches this many "  \

@@ -184,7 +184,7 @@ static void test_SR_17_valve_stuck_closed_annunciated(void **state)
 
 /* SR-20: drop-outs of the main-wheel sensor (0.5 ms at 50 ms mean gaps)
  * from 5 s on wet; before: 1508.0 m (x1.75), unannunciated (spurious 4E
- * releases). Measured: WHEEL after 0.552 s, 1048.5 m, manual braking from
+ * releases). Measured: WHEEL after 0.520 s, 1048.7 m, manual braking from
  * then on (abs=off throughout: 1108.1 m). */
 static void test_SR_20_wheel_sensor_dropouts_wet(void **state)
 {
@@ -199,7 +199,7 @@ static void test_SR_20_wheel_sensor_dropouts_wet(void **state)
 
 /* SR-20: 2000 Hz of noise pulses on the main-wheel sensor from 0.5 s on
  * wet; before: 1538.7 m (x1.78), unannunciated. Measured: WHEEL after
- * 0.090 s, 1108.1 m (as abs=off). */
+ * 0.082 s, 1108.1 m (as abs=off). */
 static void test_SR_20_wheel_sensor_noise_wet(void **state)
 {
     (void)state;

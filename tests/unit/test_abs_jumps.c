@@ -131,7 +131,7 @@ static void test_SR_20_wheel_dropouts_declare_the_sensor(void **state)
         c1 = c;
     }
     /* a drop-out steps the count twice (down, then back): 2 jumps in 5
-     * periods, +16 - 3 a cycle: the 96 periods' charge within 40 periods */
+     * periods, +64 - 3 a cycle: the 384 periods' charge within 40 periods */
     assert_true(declared_at > 0 && declared_at <= 40);
 }
 
