@@ -11,7 +11,12 @@
 #                       tools/faults/expected.tsv; fails on any difference, a
 #                       missed safe state on a row reviewed as safe included;
 #                       part of make check
-.PHONY: faults faults-check
+#   make faults-sweep   the speed-sensor faults of SR-20 at other magnitudes
+#                       (noise 300-6000 Hz, drop-outs 0.1-2 ms every 5-500 ms;
+#                       dry, wet, snow; two onsets, two seeds: 576 runs, about
+#                       20 s): build/faults-sweep/sweep.csv; fails on a run
+#                       that is neither declared nor within 1.35 x ideal
+.PHONY: faults faults-check faults-sweep
 faults: $(BIN)
 	@tools/faults/grid.py --out $(BUILD)/faults
 	@tools/faults/table.py --csv $(BUILD)/faults/faults.csv
@@ -19,3 +24,6 @@ faults: $(BIN)
 faults-check: $(BIN)
 	@tools/faults/grid.py --reduced --out $(BUILD)/faults-check --check tools/faults/expected.tsv
 	@tools/faults/table.py --csv $(BUILD)/faults-check/faults.csv
+
+faults-sweep: $(BIN)
+	@tools/faults/sweep.py --out $(BUILD)/faults-sweep
