@@ -63,12 +63,13 @@ PROOF_controller_FLAGS := -cpp-extra-args="-Isrc/controller -Ispec"
 # goal's cache key changes with the function selection (its string table is
 # a global that the selection keeps or drops). With the monitors in "init"
 # as well, that lane took 379 s.
-# Order = start order under make -j2: the longest part (state) starts
-# first, init follows the shortest (stages), rest the one that ends first.
-# With SR-20 (replay, 2026-12-20): state 291 s, stages 125 s, init 189 s,
-# rest 164 s; state then rest and stages then init: about 455 s, against
-# 480 s with rest after stages.
-PROOF_controller_PARTS := state stages init rest lemmas
+# Order = start order under make -j2, after the plant modules' parts: the
+# longest part (state) first, rest on the lane that frees first (after
+# stages), init after state. Measured in a fresh clone (make -j2
+# proof-replay, every module): the controller's parts end 400 s after the
+# start in this order, 505 s with init before rest (the second lane then
+# waited 139 s for rest).
+PROOF_controller_PARTS := state stages rest init lemmas
 PROOF_controller_NOLET := decide_command decide_mode validate_inputs decide_recovery
 PROOF_controller_STATE := store_state abs_step measure_speeds nose_monitor
 PROOF_controller_INIT  := abs_init check_params derive_constants reset_dynamic \
