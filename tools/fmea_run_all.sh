@@ -10,7 +10,16 @@ mkdir -p "$out"
 : > "$out/metrics.jsonl"
 for f in scenarios/fmea/*.ini; do
     n=$(basename "$f" .ini)
-    ./build/skidproof run "$f" --out "$out/$n" > /dev/null
+    # a parameter set the unit refuses at load (SR-11, exit 2) is a row of
+    # its own: the refusal is the measured outcome
+    rc=0
+    ./build/skidproof run "$f" --out "$out/$n" > /dev/null 2> "$out/$n.err" || rc=$?
+    if [ "$rc" -eq 2 ]; then
+        python3 -c 'import json, sys; print(json.dumps({"scenario": sys.argv[1], "refused": open(sys.argv[2]).read().strip()}))' \
+            "$n" "$out/$n.err" >> "$out/metrics.jsonl"
+        continue
+    fi
+    [ "$rc" -eq 0 ] || { cat "$out/$n.err" >&2; exit "$rc"; }
     python3 tools/fmea_trace_metrics.py "$f" "$out/$n" >> "$out/metrics.jsonl"
 done
 python3 - "$out/metrics.jsonl" > "$out/table.md" <<'PY'
@@ -19,6 +28,9 @@ rows = [json.loads(l) for l in open(sys.argv[1], encoding="utf-8")]
 print("| scenario file (scenarios/fmea/) | abs | stop m | stopped | / ideal | lock s | lock hi-mu max s | faults (first row, s) | inop from s | withheld max s | withheld total s |")
 print("|---|---|---|---|---|---|---|---|---|---|---|")
 for r in rows:
+    if "refused" in r:
+        print("| `%s.ini` | on | refused at load (SR-11) | - | - | - | - | - | - | - | - |" % r["scenario"])
+        continue
     stopped = "yes" if r["stopped"] else "no (%.1f m/s at %.0f s)" % (r["end_speed_mps"], r["stop_time_s"] + r["td_s"])
     print("| `%s.ini` | %s | %.1f | %s | %s | %s | %s | %s | %s | %s | %s |" % (
         r["scenario"], r["abs"], r["stop_m"], stopped, "%.3f" % r["on_ideal"] if r["on_ideal"] else "-",
