@@ -35,6 +35,10 @@ static abs_frame_t frame(uint16_t wheel, uint16_t nose)
     return f;
 }
 
+/* This period's clean counts of the wheels rolling at V0 (the rig's carry). */
+static uint16_t wheel_count(rig_t *r) { return rig_pulses(V0_MPS, 0.56, 4096u, &r->wheel_frac); }
+static uint16_t nose_count(rig_t *r) { return rig_pulses(V0_MPS, 0.34, 4096u, &r->nose_frac); }
+
 /* The leaky rule of SR-20, independently: charge per jump, drain one. */
 static uint16_t leak(int jump, uint16_t level, uint16_t charge, uint16_t limit)
 {
@@ -76,20 +80,20 @@ static void test_SR_20_bound_is_strict(void **state)
         rig_rollout(&r, V0_MPS);
         const int bound = r.s.wheel_jerk_pulses;
         const uint16_t c0 = r.s.last_wheel_pulses;
-        const uint16_t nose = rig_pulses(V0_MPS, 0.34, 4096u, &r.nose_frac);
+        const uint16_t nose = nose_count(&r);
         rig_frame(&r, frame(c0, nose));
-        rig_frame(&r, frame(c0, rig_pulses(V0_MPS, 0.34, 4096u, &r.nose_frac)));
+        rig_frame(&r, frame(c0, nose_count(&r)));
         const uint16_t before = r.s.wheel_jerk;
         /* the slope changes by bound (+ extra) pulses per period, then stays */
         const int slope = bound + extra;
-        rig_frame(&r, frame((uint16_t)(c0 - slope), rig_pulses(V0_MPS, 0.34, 4096u, &r.nose_frac)));
+        rig_frame(&r, frame((uint16_t)(c0 - slope), nose_count(&r)));
         if (extra == 0) {
             assert_int_equal(r.s.wheel_jerk, before > 0u ? before - 1u : 0u);
         } else {
             assert_int_equal(r.s.wheel_jerk, before + r.s.jerk_charge);
         }
         const uint16_t after = r.s.wheel_jerk;
-        rig_frame(&r, frame((uint16_t)(c0 - 2 * slope), rig_pulses(V0_MPS, 0.34, 4096u, &r.nose_frac)));
+        rig_frame(&r, frame((uint16_t)(c0 - 2 * slope), nose_count(&r)));
         assert_int_equal(r.s.wheel_jerk, after > 0u ? after - 1u : 0u); /* a constant slope: no jump */
         assert_int_equal(r.s.wheel_dead, 0u);
     }
@@ -110,11 +114,11 @@ static void test_SR_20_wheel_dropouts_declare_the_sensor(void **state)
     uint16_t level = r.s.wheel_jerk;
     int declared_at = -1;
     for (int k = 0; k < 400 && declared_at < 0; k++) {
-        uint16_t c = rig_pulses(V0_MPS, 0.56, 4096u, &r.wheel_frac);
+        uint16_t c = wheel_count(&r);
         if (k % 5 == 0) {
             c = (uint16_t)(c - c / 4u);
         }
-        const uint16_t nose = rig_pulses(V0_MPS, 0.34, 4096u, &r.nose_frac);
+        const uint16_t nose = nose_count(&r);
         const abs_output_t *o = rig_frame(&r, frame(c, nose));
         level = leak(is_jump(c, c1, c2, r.s.wheel_jerk_pulses), level, r.s.jerk_charge,
                      r.s.jerk_fault_periods);
@@ -148,8 +152,8 @@ static void test_SR_20_nose_noise_declares_the_reference_sensor(void **state)
     for (int k = 0; k < 500 && declared_at < 0; k++) {
         lcg = lcg * 1103515245u + 12345u;
         const uint16_t extra = (uint16_t)((lcg >> 16) % 10u);
-        const uint16_t c = rig_pulses(V0_MPS, 0.56, 4096u, &r.wheel_frac);
-        const uint16_t nose = (uint16_t)(rig_pulses(V0_MPS, 0.34, 4096u, &r.nose_frac) + extra);
+        const uint16_t c = wheel_count(&r);
+        const uint16_t nose = (uint16_t)(nose_count(&r) + extra);
         const abs_output_t *o = rig_frame(&r, frame(c, nose));
         if (r.s.nose_dead == 1u) {
             declared_at = k;
@@ -162,8 +166,8 @@ static void test_SR_20_nose_noise_declares_the_reference_sensor(void **state)
     assert_true(declared_at > 0 && declared_at <= 300);
     /* latched: clean counts afterwards do not clear it */
     for (int k = 0; k < 200; k++) {
-        rig_frame(&r, frame(rig_pulses(V0_MPS, 0.56, 4096u, &r.wheel_frac),
-                            rig_pulses(V0_MPS, 0.34, 4096u, &r.nose_frac)));
+        rig_frame(&r, frame(wheel_count(&r),
+                            nose_count(&r)));
     }
     assert_int_equal(r.s.nose_dead, 1u);
     assert_true(r.s.nose_jerk < r.s.jerk_fault_periods); /* the level drains, the failure stays */
@@ -178,12 +182,12 @@ static void test_SR_20_nose_touchdown_is_not_a_failure(void **state)
     rig_init(&r);
     rig_rollout(&r, V0_MPS); /* rolls with the nose wheel already turning */
     for (int k = 0; k < 20; k++) { /* nose wheel in the air again (bounce): 0 */
-        rig_frame(&r, frame(rig_pulses(V0_MPS, 0.56, 4096u, &r.wheel_frac), 0u));
+        rig_frame(&r, frame(wheel_count(&r), 0u));
     }
     uint16_t peak = 0u;
     for (int k = 0; k < 200; k++) {
-        rig_frame(&r, frame(rig_pulses(V0_MPS, 0.56, 4096u, &r.wheel_frac),
-                            rig_pulses(V0_MPS, 0.34, 4096u, &r.nose_frac)));
+        rig_frame(&r, frame(wheel_count(&r),
+                            nose_count(&r)));
         peak = r.s.nose_jerk > peak ? r.s.nose_jerk : peak;
     }
     assert_true(peak >= r.s.jerk_charge && peak < r.s.jerk_fault_periods);
@@ -199,10 +203,10 @@ static void test_SR_20_out_of_range_count_is_not_a_jump(void **state)
     rig_t r;
     rig_init(&r);
     rig_rollout(&r, V0_MPS);
-    rig_frame(&r, frame(rig_pulses(V0_MPS, 0.56, 4096u, &r.wheel_frac), 1u)); /* one jump */
+    rig_frame(&r, frame(wheel_count(&r), 1u)); /* one jump */
     const uint16_t level = r.s.nose_jerk;
     assert_true(level >= r.s.jerk_charge);
-    rig_frame(&r, frame(rig_pulses(V0_MPS, 0.56, 4096u, &r.wheel_frac),
+    rig_frame(&r, frame(wheel_count(&r),
                         (uint16_t)(r.s.nose_max_pulses + 1u)));
     assert_int_equal(r.s.nose_jerk, level - 1u);
 }
