@@ -76,7 +76,7 @@ PROOF_controller_INIT  := abs_init check_params derive_constants reset_dynamic \
                           check_io speed_params_ok check_thresholds in_range_u32 max_pulses \
                           speed_scale_q8 rate_q8 decel_k press_scale scaling_fits quant_fits \
                           periods_of_ms ramp_per_period drop_speed jerk_pulses jerk_fault_level \
-                          derive_pedal pedal_tolerance \
+                          derive_pedal pedal_tolerance derive_nose_drop \
                           abs_params_default
 PROOF_controller_stages_FLAGS := -wp-fct $(call comma_list,$(PROOF_controller_NOLET)) -wp-no-let
 PROOF_controller_state_FLAGS  := -wp-fct $(call comma_list,$(PROOF_controller_STATE))

@@ -93,6 +93,23 @@
     logic integer abs_nose_usable(integer nose_valid, integer nose_dead) =
       nose_valid == 1 && nose_dead == 0 ? 1 : 0;
 
+    // SR-14: the nose wheel has rolled on the ground since the gear last left
+    // it (an in-range reading at low_speed or faster); cleared in the air, so
+    // that the next touchdown waits for de-rotation again
+    logic integer abs_nose_rolled(integer wow, integer last_rolled, integer nose_valid,
+                                  integer nose, integer low) =
+      wow == 1 && (last_rolled == 1 || (nose_valid == 1 && nose >= low)) ? 1 : 0;
+
+    // SR-14: a period of nose silence that counts: no pulse from an in-range
+    // sensor on the ground, with the braked wheel valid at spin-up speed or,
+    // once the nose wheel has rolled, with the last reference at low_speed
+    // or faster
+    logic integer abs_nose_silent(integer wow, integer wheel_valid, integer nose_valid,
+                                  integer pulses, integer wheel, integer spinup,
+                                  integer rolled, integer last_ref, integer low) =
+      wow == 1 && nose_valid == 1 && pulses == 0 &&
+      ((wheel_valid == 1 && wheel >= spinup) || (rolled == 1 && last_ref >= low)) ? 1 : 0;
+
     // SR-15: a wheel reading no wheel can produce with the unit in charge:
     // locked (below enter x reference) or faster than over x the turning nose wheel
     // counted only where it cannot be a wheel stopped on a low-friction section:

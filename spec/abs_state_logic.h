@@ -123,7 +123,7 @@
 #define abs_nose_ok(s)                                                                    \
     (1 <= (s)->ref_fault_ramp_mmps <= (s)->ref_ramp_mmps &&                               \
      1 <= (s)->nose_dead_periods <= 20000 && (s)->nose_quiet <= (s)->nose_dead_periods && \
-     (s)->nose_dead <= 1)
+     (s)->nose_dead <= 1 && 1 <= (s)->nose_drop_periods <= 20000 && (s)->nose_rolled <= 1)
 
 /* SR-17, SR-18, SR-19: the FMEA monitors' constants and counters */
 #define abs_fmea_ok(s)                                                                    \

@@ -489,6 +489,19 @@ static void derive_pedal(abs_state_t *s, const abs_params_t *p)
     s->pedal_fault_periods = (uint16_t)periods;
 }
 
+/* SR-14: the period count of a rolled nose wheel's silence; on its own for
+ * the reason derive_pedal is. */
+/*@ requires \valid(s) && \valid_read(p) && \separated(s, p);
+    requires 40 <= p->nose_drop_ms <= 1000 && 500 <= p->io.period_us <= 10000;
+    assigns s->nose_drop_periods;
+    ensures SR_14_drop_constant: s->nose_drop_periods == \old(p->nose_drop_ms * 1000 / p->io.period_us);
+    ensures 1 <= s->nose_drop_periods <= 20000;
+*/
+static void derive_nose_drop(abs_state_t *s, const abs_params_t *p)
+{
+    s->nose_drop_periods = (uint16_t)periods_of_ms(p->nose_drop_ms, p->io.period_us);
+}
+
 /* Empty speed rings and the touchdown state of the situation logic. */
 /*@ requires \valid(s);
     assigns s->wheel_ring[0 .. ABS_RING_SIZE - 1], s->nose_ring[0 .. ABS_RING_SIZE - 1],
@@ -498,7 +511,7 @@ static void derive_pedal(abs_state_t *s, const abs_params_t *p)
             s->recovering, s->modulating, s->situation, s->nose_quiet, s->nose_dead,
             s->wheel_bad, s->wheel_dead, s->nose_same, s->wow_bad, s->wow_dead, s->press_bad,
             s->press_dead, s->wheel_same, s->wheel_seen, s->wheel_drop, s->wheel_jerk, s->nose_jerk,
-            s->pedal_bad, s->pedal_dead, s->pedal_a_dead, s->pedal_b_dead;
+            s->pedal_bad, s->pedal_dead, s->pedal_a_dead, s->pedal_b_dead, s->nose_rolled;
     ensures \forall integer j; 0 <= j < ABS_RING_SIZE ==> s->wheel_ring[j] == 0 && s->nose_ring[j] == 0;
     ensures s->head == 0 && s->last_wheel_pulses == 0;
     ensures s->wheel_mmps == 0 && s->nose_mmps == 0 && s->ref_mmps == 0 && s->decel_mmps2 == 0;
@@ -512,6 +525,7 @@ static void derive_pedal(abs_state_t *s, const abs_params_t *p)
     ensures s->wheel_seen == 0 && s->wheel_drop == 0;
     ensures s->wheel_jerk == 0 && s->nose_jerk == 0;
     ensures s->pedal_bad == 0 && s->pedal_dead == 0 && s->pedal_a_dead == 0 && s->pedal_b_dead == 0;
+    ensures s->nose_rolled == 0;
 */
 static void reset_dynamic(abs_state_t *s)
 {
@@ -561,6 +575,7 @@ static void reset_dynamic(abs_state_t *s)
     s->pedal_dead = 0u;
     s->pedal_a_dead = 0u;
     s->pedal_b_dead = 0u;
+    s->nose_rolled = 0u;
 }
 
 /* SR-11: "invalid parameters are refused at init". */
@@ -590,6 +605,7 @@ int abs_init(abs_state_t *s, const abs_params_t *p)
         return drc;
     }
     derive_pedal(s, p);
+    derive_nose_drop(s, p);
     reset_dynamic(s);
     s->initialized = 1u;
     return ABS_PARAM_OK;

@@ -55,7 +55,8 @@
     /* SR-14: longer than the de-rotation (about 1.4 s for the reference aircraft)                 */ \
     X(SPEED, nose_dead_ms, uint16_t, RANGE, 1000, 10000, NONE, 5000,                                  \
       "nose_dead_s", "s", 1000,                                                                       \
-      "nose sensor declared failed after no pulse for this long on the ground at spin-up speed")      \
+      "nose sensor declared failed after no pulse for this long on the ground at spin-up speed "      \
+      "(before the nose wheel has rolled: de-rotation)")                                              \
     /* with no nose speed to follow: closer to the real deceleration than ref_decel_limit, so that */ \
     /* a slowly deepening skid still shows as slip                                                 */ \
     X(SPEED, ref_fault_decel_mmps2, uint32_t, LE, 1000, 30000, ref_decel_limit_mmps2, 4000,           \
@@ -200,7 +201,16 @@
     X(PRESSURE, pedal_disagree_ms, uint16_t, RANGE, 20, 2000, NONE, 100,                              \
       "pedal_disagree_s", "s", 1000,                                                                  \
       "a pedal disagreement lasting this long raises the PEDAL fault (the demand stays the lower "    \
-      "channel's)")
+      "channel's)")                                                                                   \
+    /* SR-14: an unbraked wheel that rolls cannot stop in 0.1 s: from 5 m/s that is 50 m/s^2 at    */ \
+    /* the tread, while the only torque against it is the bearings' (the ground drives it). At     */ \
+    /* least 40 ms, the longest window SR-11 admits, in which a wheel at lock_min_speed (<=        */ \
+    /* low_speed) gives at least four pulses; without it a sensor dying at 10 m/s on snow let      */ \
+    /* the reference fall at ref_decel_limit into the pass-through and locked the wheel 1.1 s      */ \
+    X(SPEED, nose_drop_ms, uint16_t, RANGE, 40, 1000, NONE, 100,                                      \
+      "nose_drop_s", "s", 1000,                                                                       \
+      "once the nose wheel has read low_speed_mps or faster on the ground, its sensor is declared "   \
+      "failed after no pulse for this long with the reference at low_speed_mps or faster")
 
 /* The I/O configuration (abs_io_config_t, abs_frame.h): the same columns
  * without the INI ones (the simulator derives these from the aircraft and

@@ -192,6 +192,7 @@ typedef struct abs_decision {
     uint8_t wheel_drop;    /* SR-15: the locked reading began with a drop-out */
     uint16_t wheel_jerk;   /* SR-20 monitor: leaky count of implausible wheel-count jumps */
     uint16_t nose_jerk;    /* SR-20 monitor: the same for the nose count */
+    uint8_t nose_rolled;   /* SR-14: the nose wheel has rolled on the ground (0 in the air) */
 } abs_decision_t;
 
 /* Ranges of the decision record after each stage (macros, not predicates,
@@ -202,7 +203,7 @@ typedef struct abs_decision {
      0 <= (d)->nose_mmps <= ABS_SPEED_MAX)
 
 #define abs_nose_mon_ok(d, dead_periods)                                                  \
-    ((d)->nose_quiet <= (dead_periods) && (d)->nose_dead <= 1)
+    ((d)->nose_quiet <= (dead_periods) && (d)->nose_dead <= 1 && (d)->nose_rolled <= 1)
 
 #define abs_wheel_mon_ok(d, dead_periods)                                                 \
     ((d)->wheel_bad <= (dead_periods) && (d)->wheel_dead <= 1 && (d)->wheel_seen <= 1 &&     \
@@ -485,10 +486,17 @@ static void jerk_monitor(const abs_state_t *s, const abs_inputs_t *v, abs_decisi
 
 /* SR-14: "a nose sensor that stays silent while the aircraft rolls is
  * declared failed". An in-range count of 0 is also what a good sensor reads
- * before de-rotation, so only silence for nose_dead_periods on the ground,
- * with a valid wheel at spin-up speed or faster, declares it; the failure
- * then stays latched (a sensor that comes back is not trusted again in the
- * same landing) and shows as the NOSE fault discrete. SR-18: a count stuck
+ * before de-rotation, so until the nose wheel has rolled on the ground only
+ * silence for nose_dead_periods, with a valid wheel at spin-up speed or
+ * faster, declares it. Once it has rolled (read low_speed or faster since
+ * the gear came down), silence for nose_drop_periods with the last
+ * reference at low_speed or faster declares it: an unbraked wheel that
+ * rolls cannot stop that fast, and the reference, falling at the ramp
+ * while the nose reads nothing, would otherwise fall into the low-speed
+ * pass-through with the aircraft still at speed. A count out of range
+ * (SR-10) declares it too. The failure then stays latched (a sensor that
+ * comes back is not trusted again in the same landing) and shows as the
+ * NOSE fault discrete. SR-18: a count stuck
  * at a non-zero value is the other way a reference sensor fails; a rolling
  * toothed wheel's count varies (the pulse fraction carries over), so the
  * last period's non-zero count repeated for stuck_periods on the
@@ -502,20 +510,25 @@ static void jerk_monitor(const abs_state_t *s, const abs_inputs_t *v, abs_decisi
     requires abs_measure_ok(d, s->wheel_max_pulses, s->nose_max_pulses);
     requires v->wow <= 1 && v->wheel_valid <= 1 && v->nose_valid <= 1 && v->faults <= 15;
     requires v->nose_valid == 1 <==> !abs_fault_set(v->faults, ABS_FAULT_NOSE_SENSOR);
-    requires spinup_mmps <= 60000;
-    assigns d->nose_quiet, d->nose_same, d->nose_dead, d->faults;
+    requires spinup_mmps <= 60000 && low_mmps <= 30000;
+    requires 0 <= s->ref_mmps <= ABS_SPEED_MAX;
+    assigns d->nose_quiet, d->nose_same, d->nose_dead, d->faults, d->nose_rolled;
     ensures abs_nose_mon_ok(d, s->nose_dead_periods);
     ensures d->nose_same <= s->stuck_periods;
     ensures SR_18_nose_count: d->nose_same ==
               abs_count(abs_count_repeats(v->wow, v->nose_valid, d->nose_pulses, s->nose_ring[s->head]),
                         s->nose_same, s->stuck_periods);
-    ensures SR_14_quiet_count: (v->wow == 1 && v->wheel_valid == 1 && v->nose_valid == 1 &&
-              d->nose_pulses == 0 && d->wheel_mmps >= spinup_mmps) ?
-              d->nose_quiet == (s->nose_quiet < s->nose_dead_periods ? s->nose_quiet + 1 : s->nose_quiet) :
-              d->nose_quiet == 0;
+    ensures SR_14_rolled: d->nose_rolled ==
+              abs_nose_rolled(v->wow, s->nose_rolled, v->nose_valid, d->nose_mmps, low_mmps);
+    ensures SR_14_quiet_count: d->nose_quiet ==
+              abs_count(abs_nose_silent(v->wow, v->wheel_valid, v->nose_valid, d->nose_pulses,
+                                        d->wheel_mmps, spinup_mmps, d->nose_rolled, s->ref_mmps,
+                                        low_mmps),
+                        s->nose_quiet, s->nose_dead_periods);
     ensures SR_14_latched: s->nose_dead == 1 ==> d->nose_dead == 1;
-    ensures SR_14_SR_18_SR_20_declared: d->nose_dead == 1 <==>
-              (s->nose_dead == 1 || d->nose_quiet == s->nose_dead_periods ||
+    ensures SR_10_SR_14_SR_18_SR_20_declared: d->nose_dead == 1 <==>
+              (s->nose_dead == 1 || v->nose_valid == 0 || d->nose_quiet == s->nose_dead_periods ||
+               (d->nose_rolled == 1 && d->nose_quiet >= s->nose_drop_periods) ||
                d->nose_same == s->stuck_periods || d->nose_jerk == s->jerk_fault_periods);
     ensures SR_14_fault_bit: d->faults ==
               v->faults + (d->nose_dead == 1 && v->nose_valid == 1 ? ABS_FAULT_NOSE_SENSOR : 0);
@@ -527,11 +540,18 @@ static void jerk_monitor(const abs_state_t *s, const abs_inputs_t *v, abs_decisi
               (abs_fault_set(d->faults, ABS_FAULT_INPUT_RANGE) <==> abs_fault_set(v->faults, ABS_FAULT_INPUT_RANGE));
 */
 static void nose_monitor(const abs_state_t *s, const abs_inputs_t *v, uint32_t spinup_mmps,
-                         abs_decision_t *d)
+                         uint32_t low_mmps, abs_decision_t *d)
 {
+    uint8_t rolled = 0u;
+    if (v->wow == 1u &&
+        (s->nose_rolled == 1u || (v->nose_valid == 1u && d->nose_mmps >= (int32_t)low_mmps))) {
+        rolled = 1u;
+    }
+    const uint8_t at_speed =
+        ((v->wheel_valid == 1u && d->wheel_mmps >= (int32_t)spinup_mmps) ||
+         (rolled == 1u && s->ref_mmps >= (int32_t)low_mmps)) ? 1u : 0u;
     uint16_t quiet = 0u;
-    if (v->wow == 1u && v->wheel_valid == 1u && v->nose_valid == 1u && d->nose_pulses == 0u &&
-        d->wheel_mmps >= (int32_t)spinup_mmps) {
+    if (v->wow == 1u && v->nose_valid == 1u && d->nose_pulses == 0u && at_speed == 1u) {
         quiet = (s->nose_quiet < s->nose_dead_periods) ? (uint16_t)(s->nose_quiet + 1u)
                                                        : s->nose_quiet;
     }
@@ -541,7 +561,8 @@ static void nose_monitor(const abs_state_t *s, const abs_inputs_t *v, uint32_t s
         same = (s->nose_same < s->stuck_periods) ? (uint16_t)(s->nose_same + 1u)
                                                       : s->nose_same;
     }
-    const uint8_t dead = (s->nose_dead == 1u || quiet == s->nose_dead_periods ||
+    const uint8_t dead = (s->nose_dead == 1u || v->nose_valid == 0u || quiet == s->nose_dead_periods ||
+                          (rolled == 1u && quiet >= s->nose_drop_periods) ||
                           same == s->stuck_periods || d->nose_jerk == s->jerk_fault_periods) ? 1u : 0u;
     /* an out-of-range count has set the bit already (validate_inputs) */
     uint8_t faults = v->faults;
@@ -551,6 +572,7 @@ static void nose_monitor(const abs_state_t *s, const abs_inputs_t *v, uint32_t s
     d->nose_quiet = quiet;
     d->nose_same = same;
     d->nose_dead = dead;
+    d->nose_rolled = rolled;
     d->faults = faults;
 }
 
@@ -1247,7 +1269,7 @@ static void store_counts(abs_state_t *s, uint16_t head, uint16_t wheel, uint16_t
             s->reapply_target_dac, s->cmd_q8, s->situation, s->nose_quiet, s->nose_dead,
             s->wheel_bad, s->wheel_dead, s->nose_same, s->wow_bad, s->wow_dead, s->press_bad,
             s->press_dead, s->wheel_same, s->wheel_seen, s->wheel_drop, s->wheel_jerk, s->nose_jerk,
-            s->pedal_bad, s->pedal_dead, s->pedal_a_dead, s->pedal_b_dead, *out;
+            s->pedal_bad, s->pedal_dead, s->pedal_a_dead, s->pedal_b_dead, s->nose_rolled, *out;
     // abs_state_ok(s), part by part (one goal for all of it timed out; with
     // the FMEA monitors' stores, initialized on its own too)
     ensures s->initialized == 1;
@@ -1278,7 +1300,8 @@ static void store_counts(abs_state_t *s, uint16_t head, uint16_t wheel, uint16_t
     ensures s->nose_same == \old(d->nose_same) && s->wheel_same == \old(d->wheel_same);
     ensures s->wow_bad == \old(d->wow_bad) && s->wow_dead == \old(d->wow_dead);
     ensures s->press_bad == \old(d->press_bad) && s->press_dead == \old(d->press_dead);
-    ensures s->nose_quiet == \old(d->nose_quiet) && s->nose_dead == \old(d->nose_dead);
+    ensures s->nose_quiet == \old(d->nose_quiet) && s->nose_dead == \old(d->nose_dead) &&
+            s->nose_rolled == \old(d->nose_rolled) && s->nose_drop_periods == \old(s->nose_drop_periods);
     ensures s->wheel_bad == \old(d->wheel_bad) && s->wheel_dead == \old(d->wheel_dead);
     ensures s->wheel_seen == \old(d->wheel_seen) && s->wheel_drop == \old(d->wheel_drop) &&
             s->wheel_drop_mmps == \old(s->wheel_drop_mmps);
@@ -1360,6 +1383,7 @@ static void store_state(abs_state_t *s, abs_output_t *out, const abs_decision_t 
     s->pedal_dead = in.pedal_dead;
     s->pedal_a_dead = in.pedal_a_dead;
     s->pedal_b_dead = in.pedal_b_dead;
+    s->nose_rolled = n.nose_rolled;
 }
 
 /* Every stage before store_state reads the state as it was at entry. */
@@ -1383,7 +1407,7 @@ void abs_step(abs_state_t *s, const abs_params_t *p, const abs_frame_t *in, abs_
     pressure_monitor(s, in->brake_pressure_adc, &v, &d);
     wow_monitor(s, p, &v, &d);
     jerk_monitor(s, &v, &d);
-    nose_monitor(s, &v, p->spinup_speed_mmps, &d);
+    nose_monitor(s, &v, p->spinup_speed_mmps, p->low_speed_mmps, &d);
     estimate_reference(s, &v, &d);
     wheel_monitor(s, p, &v, &d);
     decide_mode(s, p, &v, &d);

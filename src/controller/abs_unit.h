@@ -123,6 +123,9 @@ typedef struct abs_state {
     uint8_t pedal_dead;          /* the channels disagreed too long (latched until abs_init) */
     uint8_t pedal_a_dead;        /* channel A read out of its range: not used again (latched) */
     uint8_t pedal_b_dead;        /* the same for channel B */
+    /* SR-14 after the nose wheel has rolled */
+    uint16_t nose_drop_periods;  /* silent periods of a rolled nose wheel that declare its sensor failed */
+    uint8_t nose_rolled;         /* the nose wheel has read low_speed or faster on the ground (0 in the air) */
 } abs_state_t;
 
 #include "../../spec/abs_state_logic.h"
@@ -206,12 +209,20 @@ const char *abs_param_error_text(int code);
               s->pedal_a_dead == 0 && s->pedal_b_dead == 0 && s->pedal_dead == 0) ==>
               out->faults == 0;
     ensures SR_14_latched: \old(s->nose_dead) == 1 ==> s->nose_dead == 1;
-    ensures SR_14_SR_18_SR_20_declared_when_silent_stuck_or_jumping:
-              \old(s->nose_dead) == 0 && s->nose_dead == 1 ==>
-              (s->nose_quiet == s->nose_dead_periods && \old(in->nose_pulses) == 0) ||
-              (s->nose_same == s->stuck_periods && \old(in->nose_pulses) != 0 &&
-               \old(in->nose_pulses) == \old(s->nose_ring[s->head])) ||
-              s->nose_jerk == s->jerk_fault_periods;
+    ensures SR_14_rolled: s->nose_rolled ==
+              abs_nose_rolled(s->wow, \old(s->nose_rolled), \old(in->nose_pulses) <= s->nose_max_pulses ? 1 : 0,
+                              s->nose_mmps, \old(p->low_speed_mmps));
+    ensures SR_14_quiet_count: s->nose_quiet ==
+              abs_count(abs_nose_silent(s->wow, \old(in->wheel_pulses) <= s->wheel_max_pulses ? 1 : 0,
+                                        \old(in->nose_pulses) <= s->nose_max_pulses ? 1 : 0,
+                                        \old(in->nose_pulses), s->wheel_mmps, \old(p->spinup_speed_mmps),
+                                        s->nose_rolled, \old(s->ref_mmps), \old(p->low_speed_mmps)),
+                        \old(s->nose_quiet), s->nose_dead_periods);
+    ensures SR_10_SR_14_SR_18_SR_20_nose_declared: s->nose_dead == 1 <==>
+              (\old(s->nose_dead) == 1 || \old(in->nose_pulses) > s->nose_max_pulses ||
+               s->nose_quiet == s->nose_dead_periods ||
+               (s->nose_rolled == 1 && s->nose_quiet >= s->nose_drop_periods) ||
+               s->nose_same == s->stuck_periods || s->nose_jerk == s->jerk_fault_periods);
     ensures SR_20_nose_declared: s->nose_jerk == s->jerk_fault_periods ==> s->nose_dead == 1;
     ensures SR_14_pulse_resets: \old(in->nose_pulses) != 0 ==> s->nose_quiet == 0;
     ensures SR_14_fault_discrete: s->nose_dead == 1 ==> abs_fault_set(out->faults, ABS_FAULT_NOSE_SENSOR);

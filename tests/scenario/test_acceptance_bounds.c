@@ -47,7 +47,12 @@ static const bound_t BOUNDS[] = {
     {"wetspeed_on", 1.057, 0.938, 0.1, 0, 0},           /* 1.041, 0.953, 0.000 */
     {"pedals_on", 1.044, 0.952, 0.1, 0, 0},             /* 1.028, 0.967, 0.000 */
     {"fault_pressure_sat_on", 1.042, 0.954, 0.1, 0, 0}, /* 1.027, 0.969, 0.000 */
-    {"fault_nose_sensor_on", 1.043, 0.917, 0.1, 0, 0},  /* 1.027, 0.932, 0.048 */
+    /* the nose sensor dies at 4 s: NOSE at 4.10 s (SR-14's rolled-nose rule;
+     * 9.0 s before it: 1.027, 0.932, 0.048). The 0.235 s are the low-speed
+     * pass-through at 5.6-5.1 m/s, entered when the fault ramp takes the
+     * reference below low_speed with the aircraft at 5.6 m/s (SYS-05 counts
+     * from 6 m/s: not violated); bounded so that it cannot grow unnoticed */
+    {"fault_nose_sensor_on", 1.036, 0.938, 0.3, 0, 0},  /* 1.021, 0.953, 0.235 */
     /* the mu 0.05 patch: the wheel locks for 0.17 s at about 56 m/s before
      * 3E releases it. SR-05 ("no wheel lock in closed loop on any runway")
      * is not met here: an open item (spec/requirements.md), bounded so that

@@ -225,6 +225,35 @@ static void test_SR_20_nose_sensor_noise_dry(void **state)
     assert_int_equal(f.wheels_locked, 0);
 }
 
+/* SR-14: the nose sensor dies at 10 m/s on snow (FM-07 at low speed, the
+ * grid's last missed safe state). The braked wheel is below spin-up speed,
+ * so the 5 s timer never ran; the reference fell at ref_decel_limit
+ * (8 m/s^2, the aircraft 1.5) into the low-speed pass-through with the
+ * aircraft near 6 m/s: wheel locked 1.13 s, SYS-05, unannunciated, 1524.6 m.
+ * Measured with the rolled-nose rule: NOSE after 0.099 s, 1525.4 m (x1.008
+ * the fault-free run), no violation, antiskid kept. */
+static void test_SR_14_dead_nose_sensor_low_speed_snow(void **state)
+{
+    (void)state;
+    sim_summary_t f, n;
+    run_with_fault("scenarios/snow_on.ini", "nose_sensor_fail_time_s", 37.523, &f, &n);
+    check_declared("nose dead, snow, 10 m/s", &f, &n, ABS_FAULT_NOSE_SENSOR, 0.12, 1.02);
+    assert_true(f.first_inop_time_s < 0.0);
+    assert_int_equal(f.violations, 0u);
+}
+
+/* SR-14: the nose sensor dies during modulation on wet (5 s, 56 m/s):
+ * declared after nose_drop (0.1 s) instead of nose_dead (5 s).
+ * Measured: NOSE after 0.098 s, 859.3 m (x0.995), no violation. */
+static void test_SR_14_dead_nose_sensor_modulation_wet(void **state)
+{
+    (void)state;
+    sim_summary_t f, n;
+    run_with_fault("scenarios/wet_on.ini", "nose_sensor_fail_time_s", 5.0, &f, &n);
+    check_declared("nose dead, wet, 5 s", &f, &n, ABS_FAULT_NOSE_SENSOR, 0.12, 1.02);
+    assert_int_equal(f.violations, 0u);
+}
+
 /* SR-11: a control period inside the documented range whose one-count
  * deceleration swamps decel_enter (0.5 ms: 53.7 m/s2 per pulse) is refused
  * at load, naming the key; before, the unit accepted it and barely braked
@@ -261,6 +290,8 @@ int main(void)
         cmocka_unit_test(test_SR_20_wheel_sensor_dropouts_wet),
         cmocka_unit_test(test_SR_20_wheel_sensor_noise_wet),
         cmocka_unit_test(test_SR_20_nose_sensor_noise_dry),
+        cmocka_unit_test(test_SR_14_dead_nose_sensor_low_speed_snow),
+        cmocka_unit_test(test_SR_14_dead_nose_sensor_modulation_wet),
     };
     return cmocka_run_group_tests_name("fault_safe_states", tests, NULL, NULL);
 }

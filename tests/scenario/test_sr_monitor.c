@@ -35,6 +35,8 @@ typedef struct monitor {
     long sr10_fault_rows;
     long sr14_fault_rows; /* rows with the nose sensor declared failed */
     long sr13_checked;   /* rows after the crew disarmed antiskid */
+    int nose_rolled;     /* the nose wheel has turned at low_speed + 1 m/s on the ground */
+    double nose_rolled_fail_s; /* the nose sensor failed after that, with the aircraft that fast; < 0: not */
     double sr08_bound_s; /* recovery bound of SR-08 for these parameters */
     double recovering_s; /* time since the last skid with command below demand */
     double max_recovering_s;
@@ -118,8 +120,25 @@ static int on_row(const sim_trace_row_t *r, void *ctx)
     }
     /* SR-14: the NOSE fault only for a failed nose sensor, and a silent
      * sensor (failed at speed on the ground) declared within nose_dead of
-     * failing, plus two periods of sampling */
+     * failing, plus two periods of sampling; within nose_drop if the nose
+     * wheel had rolled and the aircraft was 1 m/s above low_speed (the
+     * reference falls at most ref_decel_limit x nose_drop = 0.8 m/s meanwhile) */
     double nose_t = m->sc->faults.nose_sensor_fail_time_s;
+    const double low_mps = (double)m->sc->abs.low_speed_mmps * 1e-3;
+    if (r->weight_on_wheels == 1u && r->nose_wheel_speed_mps >= low_mps + 1.0 &&
+        (nose_t < 0.0 || r->time_s < nose_t)) {
+        m->nose_rolled = 1;
+    }
+    if (nose_t >= 0.0 && m->nose_rolled_fail_s < 0.0 && r->time_s >= nose_t && m->nose_rolled &&
+        r->weight_on_wheels == 1u && r->ground_speed_mps >= low_mps + 1.0) {
+        m->nose_rolled_fail_s = r->time_s;
+    }
+    if (m->nose_rolled_fail_s >= 0.0 &&
+        r->time_s >= m->nose_rolled_fail_s + (double)m->sc->abs.nose_drop_ms * 1e-3 +
+                         2.0 * m->sc->sim.control_period_s &&
+        (r->faults & ABS_FAULT_NOSE_SENSOR) == 0u) {
+        return violation(m, r, "SR-14: silent nose sensor of a rolled nose wheel not declared");
+    }
     if ((r->faults & ABS_FAULT_NOSE_SENSOR) != 0u) {
         m->sr14_fault_rows++;
         if (nose_t < 0.0 || r->time_s < nose_t) {
@@ -235,6 +254,7 @@ static void run_all(long *sr06_rows, long *sr07_changes, long *sr10_rows, long *
         monitor_t m;
         memset(&m, 0, sizeof m);
         m.sc = &f.sc;
+        m.nose_rolled_fail_s = -1.0;
         m.dac_lsb_pa = f.sc.plant.hydraulics.supply_pressure_pa / (double)ABS_DAC_MAX;
         m.adc_lsb_pa = f.sc.plant.hydraulics.supply_pressure_pa / (double)ABS_ADC_MAX;
         /* SR-08 bound: 8E hold, 9E/10E from 0 to full supply at the slower

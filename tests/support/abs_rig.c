@@ -67,14 +67,24 @@ const abs_output_t *rig_step_pedals(rig_t *r, double wheel_mps, double nose_mps,
     return rig_frame(r, f);
 }
 
-void rig_rollout(rig_t *r, double v)
+static void rollout(rig_t *r, double v, double nose_mps)
 {
     for (int i = 0; i < 5000; i++) {
-        rig_step(r, v * 0.97, v, 1023u, 1u, 1u);
+        rig_step(r, v * 0.97, nose_mps, 1023u, 1u, 1u);
         if (i > 50 && r->out.situation == ABS_SIT_INCREASE && r->out.valve_dac == 4095u) {
             break;
         }
     }
     assert_int_equal(r->out.situation, ABS_SIT_INCREASE);
     assert_int_equal(r->out.valve_dac, 4095u);
+}
+
+void rig_rollout(rig_t *r, double v)
+{
+    rollout(r, v, v);
+}
+
+void rig_rollout_nose_up(rig_t *r, double v)
+{
+    rollout(r, v, 0.0);
 }

@@ -47,4 +47,7 @@ const abs_output_t *rig_frame(rig_t *r, abs_frame_t f);
 /* On ground, spun up, braking at small slip until the command reaches demand. */
 void rig_rollout(rig_t *r, double v);
 
+/* The same before de-rotation: the nose wheel not yet down (reads 0). */
+void rig_rollout_nose_up(rig_t *r, double v);
+
 #endif /* SKIDPROOF_TEST_ABS_RIG_H */

@@ -920,15 +920,20 @@ static void test_reset_at_speed_recovers_without_lock(void **state)
     assert_true(r.out.valve_dac > 0u);
 }
 
+/* SR-14 before de-rotation: the nose wheel not yet down, the braked wheel
+ * at speed; only nose_dead of silence declares the sensor failed. */
 static void test_SR_14_silent_nose_sensor_declared_failed(void **state)
 {
     (void)state;
     rig_t r;
     rig_init(&r);
-    rig_rollout(&r, 60.0);
+    rig_rollout_nose_up(&r, 60.0);
+    assert_int_equal(r.s.nose_rolled, 0u);
     const int n = (int)r.s.nose_dead_periods;
     assert_int_equal(n, 2500); /* 5 s of 2 ms periods */
-    silent_nose_periods(&r, n - 1, 55.0);
+    const int q0 = (int)r.s.nose_quiet; /* the rollout's own silent periods */
+    assert_true(q0 > 0 && q0 < n);
+    silent_nose_periods(&r, n - 1 - q0, 55.0);
     assert_int_equal(r.s.nose_quiet, (unsigned)(n - 1));
     assert_int_equal(r.s.nose_dead, 0u);
     assert_false(r.out.faults & ABS_FAULT_NOSE_SENSOR); /* one period short: not yet */
@@ -946,12 +951,14 @@ static void test_SR_14_nose_pulse_restarts_the_count(void **state)
     (void)state;
     rig_t r;
     rig_init(&r);
-    rig_rollout(&r, 60.0);
+    rig_rollout_nose_up(&r, 60.0);
     const int n = (int)r.s.nose_dead_periods;
-    silent_nose_periods(&r, n - 1, 55.0);
+    silent_nose_periods(&r, n - 1 - (int)r.s.nose_quiet, 55.0);
+    assert_int_equal(r.s.nose_quiet, (unsigned)(n - 1));
     abs_frame_t f = {500u, 1023u, 100u, 1u, 1u, 1u, 1023u}; /* one nose pulse */
     abs_step(&r.s, &r.p, &f, &r.out);
     assert_int_equal(r.s.nose_quiet, 0u);
+    assert_int_equal(r.s.nose_rolled, 0u); /* one pulse is not a rolling wheel */
     silent_nose_periods(&r, n - 1, 55.0);
     assert_int_equal(r.s.nose_dead, 0u);
     assert_int_equal(r.out.faults, 0u);
@@ -962,9 +969,9 @@ static void test_SR_14_no_declaration_below_spinup_speed_or_airborne(void **stat
     (void)state;
     rig_t r;
     rig_init(&r);
-    rig_rollout(&r, 60.0);
+    rig_rollout_nose_up(&r, 60.0);
     const int n = (int)r.s.nose_dead_periods;
-    /* wheel just below spin-up speed (15 m/s): a taxiing nose wheel may read 0 */
+    /* before de-rotation with the wheel just below spin-up speed (15 m/s) */
     silent_nose_periods(&r, n + 10, 14.5);
     assert_int_equal(r.s.nose_quiet, 0u);
     assert_int_equal(r.s.nose_dead, 0u);
@@ -982,8 +989,89 @@ static void test_SR_14_no_declaration_below_spinup_speed_or_airborne(void **stat
     for (int i = 0; i < n + 10; i++) {
         rig_step(&q, 60.0, 0.0, ABS_PEDAL_ZERO_ADC, 0u, 1u);
     }
+    assert_int_equal(q.s.nose_rolled, 0u);
     assert_int_equal(q.s.nose_dead, 0u);
     assert_int_equal(q.out.faults, 0u);
+}
+
+/* SR-14 after the nose wheel has rolled: "an unbraked wheel that rolls
+ * cannot stop in nose_drop". A sensor that dies at 10 m/s (FM-07 at low
+ * speed, where the wheel is below spin-up speed and the 5 s timer never
+ * ran) is declared after nose_drop_periods of silence, not one sooner. */
+static void test_SR_14_rolled_nose_silent_declared_after_drop(void **state)
+{
+    (void)state;
+    rig_t r;
+    rig_init(&r);
+    rig_rollout(&r, 10.0);
+    assert_int_equal(r.s.nose_rolled, 1u);
+    const int d = (int)r.s.nose_drop_periods;
+    assert_int_equal(d, 50); /* 0.1 s of 2 ms periods */
+    silent_nose_periods(&r, d - 1, 9.7);
+    assert_int_equal(r.s.nose_quiet, (unsigned)(d - 1));
+    assert_int_equal(r.s.nose_dead, 0u);
+    assert_int_equal(r.out.faults, 0u);
+    silent_nose_periods(&r, 1, 9.7);
+    assert_int_equal(r.s.nose_dead, 1u);
+    assert_int_equal(r.out.faults, ABS_FAULT_NOSE_SENSOR);
+    assert_int_equal(r.out.antiskid_inop, 0u);
+    assert_true(r.s.ref_mmps >= 5000); /* declared with the reference still at speed */
+}
+
+/* SR-14: the rolled latch clears in the air (the next touchdown waits for
+ * de-rotation again), and a nose wheel that slows with the aircraft to a
+ * stop is no failure: its count thins out only below low_speed, where the
+ * reference is below low_speed too. */
+static void test_SR_14_rolled_cleared_in_air_and_stop_not_a_failure(void **state)
+{
+    (void)state;
+    rig_t r;
+    rig_init(&r);
+    rig_rollout(&r, 60.0);
+    assert_int_equal(r.s.nose_rolled, 1u);
+    rig_step(&r, 60.0, 0.0, ABS_PEDAL_ZERO_ADC, 0u, 1u); /* a bounce: gear in the air */
+    assert_int_equal(r.s.nose_rolled, 0u);
+    for (int i = 0; i < 20; i++) { /* 40 ms: the window empties of nose pulses */
+        rig_step(&r, 60.0, 0.0, ABS_PEDAL_ZERO_ADC, 0u, 1u);
+    }
+    for (int i = 0; i < 2 * (int)r.s.nose_drop_periods; i++) {
+        rig_step(&r, 60.0, 0.0, 1023u, 1u, 1u); /* down again, nose wheel not yet */
+    }
+    assert_int_equal(r.s.nose_rolled, 0u);
+    assert_int_equal(r.s.nose_dead, 0u);
+    rig_t q;
+    rig_init(&q);
+    rig_rollout(&q, 10.0);
+    for (double v = 10.0; v > 0.0; v -= 2.0 * 0.002) { /* 2 m/s^2 to a stop */
+        rig_step(&q, 0.97 * v, v, 1023u, 1u, 1u);
+    }
+    for (int i = 0; i < 2 * (int)q.s.nose_dead_periods; i++) {
+        rig_step(&q, 0.0, 0.0, 1023u, 1u, 1u); /* stopped on the brakes */
+    }
+    assert_int_equal(q.s.nose_rolled, 1u);
+    assert_int_equal(q.s.nose_dead, 0u);
+    assert_int_equal(q.out.faults, 0u);
+}
+
+/* SR-10 with SR-14: a nose count out of range declares the sensor failed
+ * for the rest of the landing, as the wheel's does (a sensor that has read
+ * the impossible is not trusted when it reads plausibly again). */
+static void test_SR_10_nose_over_range_latched(void **state)
+{
+    (void)state;
+    rig_t r;
+    rig_init(&r);
+    rig_rollout(&r, 60.0);
+    abs_frame_t bad_nose = {500u, 1023u, 100u, (uint16_t)(r.s.nose_max_pulses + 1u), 1u, 1u, 1023u};
+    abs_step(&r.s, &r.p, &bad_nose, &r.out);
+    assert_int_equal(r.out.faults, ABS_FAULT_NOSE_SENSOR);
+    assert_int_equal(r.s.nose_dead, 1u);
+    for (int i = 0; i < 100; i++) {
+        rig_step(&r, 55.0, 80.0, 1023u, 1u, 1u);
+        assert_int_equal(r.out.faults, ABS_FAULT_NOSE_SENSOR);
+    }
+    assert_true(r.s.ref_mmps < 60000); /* not the 80 m/s nose reading */
+    assert_int_equal(r.out.antiskid_inop, 0u);
 }
 
 static void test_SR_14_failure_latched_and_fault_ramp_used(void **state)
@@ -1087,6 +1175,9 @@ int main(void)
         cmocka_unit_test(test_SR_14_silent_nose_sensor_declared_failed),
         cmocka_unit_test(test_SR_14_nose_pulse_restarts_the_count),
         cmocka_unit_test(test_SR_14_no_declaration_below_spinup_speed_or_airborne),
+        cmocka_unit_test(test_SR_14_rolled_nose_silent_declared_after_drop),
+        cmocka_unit_test(test_SR_14_rolled_cleared_in_air_and_stop_not_a_failure),
+        cmocka_unit_test(test_SR_10_nose_over_range_latched),
         cmocka_unit_test(test_SR_14_failure_latched_and_fault_ramp_used),
         cmocka_unit_test(test_SR_10_discretes_out_of_range),
     };
