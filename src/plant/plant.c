@@ -202,6 +202,7 @@ int plant_step(plant_state_t *s, const plant_params_t *p, const plant_inputs_t *
         aux->main_stroke_m = gm.geo.stroke_m;
         aux->nose_stroke_m = gn.geo.stroke_m;
         aux->main_friction_n = wm.friction_n;
+        aux->nose_friction_n = wn.friction_n;
         aux->brake_torque_nm = torque;
         aux->brake_torque_applied_nm = wm.brake_torque_nm;
         aux->lift_n = a.lift_n;

@@ -117,9 +117,13 @@ typedef struct plant_aux {
     double nose_normal_n;      /* vertical runway load on the nose wheels */
     double main_strut_force_n; /* main strut axial force (all struts) */
     double nose_strut_force_n; /* nose strut axial force */
-    double main_stroke_m;      /* main strut compression */
-    double nose_stroke_m;      /* nose strut compression */
+    double main_stroke_m;      /* main strut compression along its axis from full extension,
+                                  >= 0 (0 off the runway) */
+    double nose_stroke_m;      /* nose strut compression, the same convention */
     double main_friction_n;    /* braking friction force on the main wheels (>0 retards) */
+    double nose_friction_n;    /* tyre friction force on the unbraked nose wheels (>0 retards):
+                                  the spin-up at nose touchdown, then rolling resistance less
+                                  what the slowing wheel's inertia gives back */
     double brake_torque_nm;    /* torque the brake develops (K_T * play output, or the oracle's
                                   clamped command): the brake's friction-torque limit */
     double brake_torque_applied_nm; /* part of it that acted on the wheel (less while the
