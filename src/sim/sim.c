@@ -178,6 +178,10 @@ static void fill_row(const sim_run_ctx_t *c, sim_trace_row_t *r)
     r->main_strut_force_n = c->aux.main_strut_force_n;
     r->main_normal_n = c->aux.main_normal_n;
     r->nose_normal_n = c->aux.nose_normal_n;
+    r->main_strut_stroke_m = c->aux.main_stroke_m;
+    r->nose_strut_stroke_m = c->aux.nose_stroke_m;
+    r->main_tyre_friction_n = c->aux.main_friction_n;
+    r->nose_tyre_friction_n = c->aux.nose_friction_n;
     r->pedal_demand = c->pedal;
     r->spoiler_fraction = s->spoiler_fraction;
     r->net_thrust_n = c->aux.thrust_n;

@@ -62,6 +62,12 @@ typedef struct sim_trace_row {
     uint32_t decel_flag;           /* 4E flag after the period */
     uint32_t slip_flag;            /* 5E flag after the period */
     uint32_t modulating;           /* the skid logic ran this period */
+    /* gear and tyre loads from the plant's last step of the period (plant_aux_t);
+     * appended after the unit's view so that the earlier columns keep their places */
+    double main_strut_stroke_m;    /* main strut compression from full extension, >= 0 (0 airborne) */
+    double nose_strut_stroke_m;    /* nose strut compression, the same convention */
+    double main_tyre_friction_n;   /* main-gear tyre longitudinal force, all main wheels (>0 retards) */
+    double nose_tyre_friction_n;   /* nose-gear tyre longitudinal force, unbraked (>0 retards) */
 } sim_trace_row_t;
 
 typedef enum sim_col_type { SIM_COL_DOUBLE = 0, SIM_COL_U32 = 1 } sim_col_type_t;

@@ -40,6 +40,10 @@ const sim_trace_column_t sim_trace_columns[] = {
     COL_U(decel_flag, "1"),
     COL_U(slip_flag, "1"),
     COL_U(modulating, "1"),
+    COL_D(main_strut_stroke_m, "m"),
+    COL_D(nose_strut_stroke_m, "m"),
+    COL_D(main_tyre_friction_n, "N"),
+    COL_D(nose_tyre_friction_n, "N"),
 };
 
 const size_t sim_trace_column_count = sizeof sim_trace_columns / sizeof sim_trace_columns[0];
