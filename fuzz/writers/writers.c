@@ -462,7 +462,8 @@ static void fuzz_summary(fuzz_bytes_t *b, int limited, size_t limit)
                    &s.antiskid_efficiency, &s.max_slip_after_spinup, &s.locked_wheel_time_s,
                    &s.peak_pressure_pa, &s.brake_energy_j, &s.runway_mu_max, &s.touchdown_time_s,
                    &s.touchdown_speed_mps, &s.touchdown_sink_rate_mps, &s.touchdown_pitch_rad,
-                   &s.nose_touchdown_time_s, &s.end_time_s};
+                   &s.nose_touchdown_time_s, &s.end_time_s, &s.spinup_slip_peak,
+                   &s.spinup_slip_peak_time_s, &s.spinup_end_time_s};
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) {
         *d[i] = draw_double(b);
     }

@@ -201,6 +201,8 @@ static int csv_row(FILE *fp, const campaign_entry_t *e)
     rc |= csv_num(fp, ok ? s->brake_energy_j : nan_or);
     rc |= csv_num(fp, ok ? s->touchdown_speed_mps : nan_or);
     rc |= csv_num(fp, ok ? s->touchdown_sink_rate_mps : nan_or);
+    rc |= csv_num(fp, ok ? s->spinup_slip_peak : nan_or);
+    rc |= csv_num(fp, ok ? s->spinup_end_time_s : nan_or);
     rc |= fputc('\n', fp) == EOF;
     return rc ? -1 : 0;
 }
@@ -210,7 +212,8 @@ int campaign_write_csv(FILE *fp, const campaign_entry_t *e, size_t n)
     if (fputs("scenario,group,abs_unit,status,stopped,runway_mu_max [1],stop_distance_m [m],"
               "stop_time_s [s],ideal_stop_distance_m [m],antiskid_efficiency [1],"
               "max_slip_after_spinup [1],locked_wheel_time_s [s],peak_pressure_pa [Pa],"
-              "brake_energy_j [J],touchdown_speed_mps [m/s],touchdown_sink_rate_mps [m/s]\n",
+              "brake_energy_j [J],touchdown_speed_mps [m/s],touchdown_sink_rate_mps [m/s],"
+              "spinup_slip_peak [1],spinup_end_time_s [s]\n",
               fp) < 0) {
         return -1;
     }

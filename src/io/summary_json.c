@@ -48,7 +48,11 @@ int summary_json_write(FILE *fp, const scenario_file_t *f, const char *source_pa
     json_key_double(&w, "torque_limited_time_s", s->torque_limited_time_s);
     json_key_double(&w, "torque_limited_share",
                     s->braking_time_s > 0.0 ? s->torque_limited_time_s / s->braking_time_s : 0.0);
+    /* after the spin-up transient; the transient's own peak beside it */
     json_key_double(&w, "max_slip_after_spinup", s->max_slip_after_spinup);
+    json_key_double(&w, "spinup_slip_peak", s->spinup_slip_peak);
+    json_key_double(&w, "spinup_slip_peak_time_s", s->spinup_slip_peak_time_s);
+    json_key_double(&w, "spinup_end_time_s", s->spinup_end_time_s);
     json_key_double(&w, "locked_wheel_time_s", s->locked_wheel_time_s);
     json_key_bool(&w, "wheels_locked", s->wheels_locked);
     json_key_double(&w, "peak_pressure_pa", s->peak_pressure_pa);

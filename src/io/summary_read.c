@@ -27,6 +27,8 @@ static const field_t fields[] = {
     F("", "ideal_stop_distance_m", FIELD_DOUBLE, ideal_stop_distance_m),
     F("", "antiskid_efficiency", FIELD_DOUBLE, antiskid_efficiency),
     F("", "max_slip_after_spinup", FIELD_DOUBLE, max_slip_after_spinup),
+    F("", "spinup_slip_peak", FIELD_DOUBLE, spinup_slip_peak),
+    F("", "spinup_end_time_s", FIELD_DOUBLE, spinup_end_time_s),
     F("", "locked_wheel_time_s", FIELD_DOUBLE, locked_wheel_time_s),
     F("", "peak_pressure_pa", FIELD_DOUBLE, peak_pressure_pa),
     F("", "brake_energy_j", FIELD_DOUBLE, brake_energy_j),

@@ -14,9 +14,16 @@
  *  - friction utilisation: the same over all braking;
  *  - locked: after spin-up, main slip > locked_slip while ground speed >
  *    locked_min_speed_mps and the main wheel is loaded;
- *  - spin-up: the first time after main-gear touchdown that main slip < 0.2,
- *    or 3 s after touchdown at the latest (a wheel braked before it spun up,
- *    e.g. pedal pressed before touchdown without antiskid, is then locked).
+ *  - spun up (for the lock count): the first time after main-gear touchdown
+ *    that the loaded main wheel's slip < 0.2, or 3 s after touchdown at the
+ *    latest (a wheel braked before it spun up, e.g. pedal pressed before
+ *    touchdown without antiskid, is then locked);
+ *  - spin-up transient: from main-gear touchdown until the wheel has caught
+ *    up with the runway: the first step, loaded and below 0.2 slip, at which
+ *    the main slip has stopped falling (by less than 0.1 per second: the
+ *    spin-up friction has done its work; what the slip does from there is
+ *    braking), or 3 s after touchdown at the latest. Its peak slip is reported on its own (1 for a wheel at
+ *    rest at touchdown); max_slip_after_spinup starts after it.
  */
 #ifndef SKIDPROOF_METRICS_H
 #define SKIDPROOF_METRICS_H
@@ -33,8 +40,14 @@ typedef struct metrics {
     double tyre_limited_time_s;
     const plant_params_t *plant; /* brake ceiling (brake_static_torque_nm) */
     double locked_time_s;
-    double max_slip_after_spinup;
+    double max_slip_after_spinup; /* above locked_min_speed_mps, after the spin-up transient */
     int spun_up;
+    int spinup_over;             /* the spin-up transient has ended */
+    long spinup_steps;           /* plant steps of the transient so far */
+    double spinup_prev_slip;     /* main slip of the transient's previous step */
+    double spinup_slip_peak;     /* largest main slip of the transient (NaN before touchdown) */
+    double spinup_slip_peak_time_s; /* run time it held (-1 before touchdown) */
+    double spinup_end_time_s;    /* run time the transient ended (-1 until then) */
     double peak_pressure_pa;
     int touched_down;
     double td_time_s;

@@ -379,6 +379,9 @@ static void summarise(const sim_run_ctx_t *c, int stopped, double stop_x, double
     out->tyre_limited_time_s = m->tyre_limited_time_s;
     out->torque_limited_time_s = m->braking_time_s - m->tyre_limited_time_s;
     out->max_slip_after_spinup = m->max_slip_after_spinup;
+    out->spinup_slip_peak = m->spinup_slip_peak;
+    out->spinup_slip_peak_time_s = m->spinup_slip_peak_time_s;
+    out->spinup_end_time_s = m->spinup_end_time_s;
     out->locked_wheel_time_s = m->locked_time_s;
     out->wheels_locked = m->locked_time_s > sc->sim.locked_min_time_s;
     out->peak_pressure_pa = m->peak_pressure_pa;

@@ -100,7 +100,11 @@ typedef struct sim_summary {
     double braking_time_s;         /* pedal demand, wheel loaded, above locked_min_speed_mps */
     double tyre_limited_time_s;    /* braking with the brake able to exceed the peak friction */
     double torque_limited_time_s;  /* braking with the brake below the peak friction */
-    double max_slip_after_spinup;  /* largest main slip after first spin-up (slip < 0.2 once) */
+    double max_slip_after_spinup;  /* largest main slip above locked_min_speed_mps after the
+                                      spin-up transient (metrics.h) */
+    double spinup_slip_peak;       /* largest main slip of the spin-up transient (NaN if no touchdown) */
+    double spinup_slip_peak_time_s;/* run time of that peak (-1 if no touchdown) */
+    double spinup_end_time_s;      /* run time the spin-up transient ended (-1 if it did not) */
     double locked_wheel_time_s;    /* time with slip > locked_slip above locked_min_speed_mps */
     int wheels_locked;             /* 1 = locked_wheel_time_s > locked_min_time_s */
     double peak_pressure_pa;       /* highest brake-cylinder pressure */

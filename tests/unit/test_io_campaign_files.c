@@ -244,6 +244,8 @@ static void test_summary_reads_back_exactly(void **state)
     s.ideal_stop_distance_m = NAN;
     s.antiskid_efficiency = 0.1 + 0.2;
     s.max_slip_after_spinup = 5e-324;
+    s.spinup_slip_peak = 1.0 - 0x1p-53;
+    s.spinup_end_time_s = 0.43599999999999983;
     s.locked_wheel_time_s = 0.0;
     s.peak_pressure_pa = 20684060.210590422;
     s.brake_energy_j = 1.2672076131930751e8;
@@ -269,6 +271,8 @@ static void test_summary_reads_back_exactly(void **state)
     assert_true(isnan(back.ideal_stop_distance_m));
     assert_true(back.antiskid_efficiency == s.antiskid_efficiency);
     assert_true(back.max_slip_after_spinup == s.max_slip_after_spinup);
+    assert_true(back.spinup_slip_peak == s.spinup_slip_peak);
+    assert_true(back.spinup_end_time_s == s.spinup_end_time_s);
     assert_true(back.peak_pressure_pa == s.peak_pressure_pa);
     assert_true(back.brake_energy_j == s.brake_energy_j);
     assert_true(back.runway_mu_max == s.runway_mu_max);
