@@ -79,6 +79,19 @@ static long find_member(const campaign_entry_t *e, size_t n, const char *g, sim_
     return -1;
 }
 
+/* A run that reached max_time_s before stopping has no stopping distance,
+ * only the distance it covered: shown as ">covered" and kept out of every
+ * ratio, so that a run that never stopped cannot read as a short stop. */
+static int print_metres(FILE *fp, double m, int stopped)
+{
+    if (stopped) {
+        return fprintf(fp, " %9.1f", m);
+    }
+    char buf[32];
+    (void)snprintf(buf, sizeof buf, ">%.1f", m);
+    return fprintf(fp, " %9s", buf);
+}
+
 static int print_distance(FILE *fp, const campaign_entry_t *e, size_t n, const char *g,
                           sim_abs_kind_t kind)
 {
@@ -89,16 +102,24 @@ static int print_distance(FILE *fp, const campaign_entry_t *e, size_t n, const c
     if (e[i].result.status != CLI_EXIT_OK) {
         return fprintf(fp, " %9s", "failed");
     }
-    return fprintf(fp, " %9.1f", e[i].result.summary.stop_distance_m);
+    const sim_summary_t *s = &e[i].result.summary;
+    return print_metres(fp, s->stop_distance_m, s->stopped);
 }
 
 /* Ideal distance of group g: its abs=ideal member, else the ideal reference
- * run sim_run made for any successful member. NAN if neither exists. */
-static double group_ideal_m(const campaign_entry_t *e, size_t n, const char *g)
+ * run sim_run made for any successful member. NAN if neither exists;
+ * *stopped is 0 when the abs=ideal member never stopped (the reference run
+ * reports its distance only). */
+static double group_ideal_m(const campaign_entry_t *e, size_t n, const char *g, int *stopped)
 {
+    *stopped = 1;
     long k = find_member(e, n, g, SIM_ABS_IDEAL);
     if (k >= 0) {
-        return e[k].result.status == CLI_EXIT_OK ? e[k].result.summary.stop_distance_m : NAN;
+        if (e[k].result.status != CLI_EXIT_OK) {
+            return NAN;
+        }
+        *stopped = e[k].result.summary.stopped;
+        return e[k].result.summary.stop_distance_m;
     }
     for (size_t i = 0; i < n; i++) {
         if (strcmp(e[i].file.group, g) == 0 && e[i].result.status == CLI_EXIT_OK) {
@@ -112,8 +133,10 @@ static int print_ratio(FILE *fp, const campaign_entry_t *e, size_t n, const char
                        sim_abs_kind_t kind)
 {
     long i = find_member(e, n, g, kind);
-    double ideal_m = group_ideal_m(e, n, g);
-    if (i < 0 || e[i].result.status != CLI_EXIT_OK || !(ideal_m > 0.0)) {
+    int ideal_stopped;
+    double ideal_m = group_ideal_m(e, n, g, &ideal_stopped);
+    if (i < 0 || e[i].result.status != CLI_EXIT_OK || !e[i].result.summary.stopped ||
+        !ideal_stopped || !(ideal_m > 0.0)) {
         return fprintf(fp, " %9s", "-");
     }
     return fprintf(fp, " %9.3f", e[i].result.summary.stop_distance_m / ideal_m);
@@ -124,15 +147,27 @@ static int print_ratio(FILE *fp, const campaign_entry_t *e, size_t n, const char
 static int print_group_row(FILE *fp, const campaign_entry_t *e, size_t n, size_t i)
 {
     const char *g = e[i].file.group;
-    double ideal_m = group_ideal_m(e, n, g);
+    int ideal_stopped;
+    double ideal_m = group_ideal_m(e, n, g, &ideal_stopped);
     int bad = fprintf(fp, "%-20s %6.2f", g, e[i].file.sc.plant.friction.mu_max_peak) < 0;
     bad |= print_distance(fp, e, n, g, SIM_ABS_OFF) < 0;
-    bad |= (isfinite(ideal_m) ? fprintf(fp, " %9.1f", ideal_m) : fprintf(fp, " %9s", "-")) < 0;
+    bad |= (isfinite(ideal_m) ? print_metres(fp, ideal_m, ideal_stopped)
+                              : fprintf(fp, " %9s", "-")) < 0;
     bad |= print_distance(fp, e, n, g, SIM_ABS_ON) < 0;
     bad |= print_ratio(fp, e, n, g, SIM_ABS_OFF) < 0;
     bad |= print_ratio(fp, e, n, g, SIM_ABS_ON) < 0;
     bad |= fputc('\n', fp) == EOF;
     return bad ? -1 : 0;
+}
+
+static int any_not_stopped(const campaign_entry_t *e, size_t n)
+{
+    for (size_t i = 0; i < n; i++) {
+        if (e[i].result.status == CLI_EXIT_OK && !e[i].result.summary.stopped) {
+            return 1;
+        }
+    }
+    return 0;
 }
 
 /* The ideal column is the group's abs=ideal scenario, or else the ideal
@@ -149,6 +184,9 @@ int campaign_print_comparison(FILE *fp, const campaign_entry_t *e, size_t n)
         if (first) {
             bad |= print_group_row(fp, e, n, i) != 0;
         }
+    }
+    if (any_not_stopped(e, n)) {
+        bad |= fputs(">: not stopped by max_time_s, the distance covered (no ratio)\n", fp) < 0;
     }
     return bad ? -1 : 0;
 }

@@ -178,6 +178,42 @@ static void test_campaign_writes_table_csv_and_folders(void **state)
     assert_true(test_exists(path));
 }
 
+/* A group whose on run reaches max_time_s before it stops (the ideal has
+ * the time to stop): the results table marks the run, the comparison shows
+ * the distance it covered as ">m" and gives it no ratio, and says why. */
+static void test_comparison_marks_runs_that_never_stopped(void **state)
+{
+    (void)state;
+    char on[TEST_PATH_MAX];
+    char ideal[TEST_PATH_MAX];
+    assert_int_equal(test_write_file(test_scratch_dir, "short_on.ini",
+                                     "[scenario]\nabs_unit = on\n[runway]\nmu_max = 0.4\n"
+                                     "[sim]\nmax_time_s = 8\n",
+                                     on, sizeof on), 0);
+    assert_int_equal(test_write_file(test_scratch_dir, "short_ideal.ini",
+                                     "[scenario]\nabs_unit = ideal\n[runway]\nmu_max = 0.4\n",
+                                     ideal, sizeof ideal), 0);
+    char table[TEST_PATH_MAX];
+    join(table, sizeof table, test_scratch_dir, "short_table.txt");
+    const char *args[] = {"campaign", on, ideal, NULL};
+    assert_int_equal(test_run_cli(args, table, NULL), 0);
+    char *text = test_read_file(table);
+    assert_non_null(text);
+    const char *row = strstr(text, "\nshort ");
+    if (row == NULL || strstr(text, " (not stopped)\n") == NULL) {
+        fail_msg("no comparison row or no marked run:\n%s", text);
+    }
+    char off_m[16], ideal_m[16], on_m[16], off_r[16], on_r[16];
+    assert_int_equal(sscanf(row, "\nshort %*s %15s %15s %15s %15s %15s", off_m, ideal_m, on_m,
+                            off_r, on_r), 5);
+    assert_string_equal(off_m, "-");
+    assert_true(ideal_m[0] != '>');        /* the ideal stopped */
+    assert_true(on_m[0] == '>');           /* covered, not stopped */
+    assert_string_equal(on_r, "-");        /* no ratio */
+    assert_non_null(strstr(text, ">: not stopped by max_time_s"));
+    free(text);
+}
+
 static void test_output_error_exit_3(void **state)
 {
     (void)state;
@@ -351,6 +387,7 @@ int main(void)
         cmocka_unit_test(test_bad_scenario_keeps_earlier_outputs),
         cmocka_unit_test(test_campaign_with_one_bad_file_writes_nothing),
         cmocka_unit_test(test_campaign_writes_table_csv_and_folders),
+        cmocka_unit_test(test_comparison_marks_runs_that_never_stopped),
         cmocka_unit_test(test_output_error_exit_3),
         cmocka_unit_test(test_simulation_failure_exit_1),
         cmocka_unit_test(test_keys_prints_reference),

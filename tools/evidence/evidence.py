@@ -349,14 +349,24 @@ class Evidence:
                     return fmt % float(v)
                 except ValueError:
                     return v
-            rows.append((r.get("scenario"), r.get("abs_unit"), f("runway_mu_max", "%.2f"), f("stop_distance_m"),
+            # a run that reached max_time_s has covered a distance, not
+            # stopped in it: marked, as in the campaign's own tables
+            stopped = r.get("stopped") == "1"
+            stop = f("stop_distance_m") if stopped else ">" + f("stop_distance_m")
+            status = r.get("status") if stopped else "%s (not stopped)" % r.get("status")
+            rows.append((r.get("scenario"), r.get("abs_unit"), f("runway_mu_max", "%.2f"), stop,
                          f("ideal_stop_distance_m"), f("antiskid_efficiency", "%.3f"),
-                         f("max_slip_after_spinup", "%.3f"), f("locked_wheel_time_s", "%.2f"),
-                         f("brake_energy_j", "%.3g"), r.get("status")))
-            if r.get("status") != "ok":
-                self.open_items.append(("campaign", "scenario %s: %s" % (r.get("scenario"), r.get("status"))))
+                         f("spinup_slip_peak", "%.3f"), f("max_slip_after_spinup", "%.3f"),
+                         f("locked_wheel_time_s", "%.2f"), f("brake_energy_j", "%.3g"), status))
+            if r.get("status") != "ok" or not stopped:
+                self.open_items.append(("campaign", "scenario %s: %s" % (r.get("scenario"), status)))
         parts.append(md_table(["scenario", "unit", "mu_max", "stop [m]", "ideal [m]", "efficiency",
-                               "max slip", "locked [s]", "brake energy [J]", "status"], rows))
+                               "spin-up peak slip", "max slip after spin-up", "locked [s]",
+                               "brake energy [J]", "status"], rows))
+        parts.append("\nMax slip after spin-up counts from the end of the spin-up transient "
+                     "(the wheel has caught up with the runway, docs/model.md \"Metrics\"); "
+                     "the transient's own peak is 1 for a wheel at rest at touchdown. "
+                     "A stop distance `>m` is the distance covered by a run that never stopped.\n")
         parts.append("\n### Figures (after the paper's Fig. 14)\n")
         figdir = self.out / "fig"
         figdir.mkdir(parents=True, exist_ok=True)
