@@ -424,11 +424,21 @@ FUZZ_ORACLE static void check_step(oracle_ctx_t *o, const abs_state_t *s, const 
     if (s->wheel_jerk != o->wheel_lvl || s->nose_jerk != o->nose_lvl) {
         fail("SR-20 jump monitor level differs from its rule", step);
     }
-    if (o->nose_dead == 0u && s->nose_dead == 1u &&
+    if (o->nose_dead == 0u && s->nose_dead == 1u && nose_ok &&
         !(f->nose_pulses == 0u && s->nose_quiet == s->nose_dead_periods) &&
+        !(f->nose_pulses == 0u && s->nose_rolled == 1u && s->nose_quiet >= s->nose_drop_periods) &&
         !(f->nose_pulses != 0u && s->nose_same == s->stuck_periods) &&
         s->nose_jerk != s->jerk_fault_periods) {
         fail("SR-14/SR-18/SR-20 nose sensor declared failed without silence, a stuck count or jumps", step);
+    }
+    /* the converse: each cause declares (SR-10's over-range latched as SR-14's) */
+    if (s->nose_dead != 1u &&
+        (!nose_ok || s->nose_quiet == s->nose_dead_periods ||
+         (s->nose_rolled == 1u && s->nose_quiet >= s->nose_drop_periods))) {
+        fail("SR-10/SR-14 over-range count or silence without the nose declaration", step);
+    }
+    if (f->weight_on_wheels == 0u && s->wow_dead == 0u && s->nose_rolled != 0u) {
+        fail("SR-14 nose_rolled kept in the air", step);
     }
     if ((s->nose_jerk == s->jerk_fault_periods && s->nose_dead != 1u) ||
         (s->wheel_jerk == s->jerk_fault_periods && s->wheel_dead != 1u)) {
