@@ -149,6 +149,10 @@ static void e_fault_ramp_lo(abs_params_t *p) { p->ref_fault_decel_mmps2 = 999u; 
 static void e_fault_ramp_order(abs_params_t *p) { p->ref_fault_decel_mmps2 = p->ref_decel_limit_mmps2 + 1u; }
 static void e_nose_edges_ok(abs_params_t *p) { p->nose_dead_ms = 1000u; p->ref_fault_decel_mmps2 = p->ref_decel_limit_mmps2; }
 static void e_nose_edges_ok2(abs_params_t *p) { p->nose_dead_ms = 10000u; p->ref_fault_decel_mmps2 = 1000u; }
+static void e_nose_drop_lo(abs_params_t *p) { p->nose_drop_ms = 39u; }
+static void e_nose_drop_hi(abs_params_t *p) { p->nose_drop_ms = 1001u; }
+static void e_nose_drop_edges_lo(abs_params_t *p) { p->nose_drop_ms = 40u; }
+static void e_nose_drop_edges_hi(abs_params_t *p) { p->nose_drop_ms = 1000u; }
 /* one per remaining range condition of check_io / check_thresholds, so that
  * each condition alone refuses (MC/DC without relying on the fuzz corpus) */
 static void e_period_hi(abs_params_t *p) { p->io.period_us = 10001u; }
@@ -243,6 +247,10 @@ static void test_SR_11_invalid_parameters_refused(void **state)
     assert_int_equal(init_with(e_fault_ramp_order), ABS_PARAM_SPEED);
     assert_int_equal(init_with(e_nose_edges_ok), ABS_PARAM_OK);
     assert_int_equal(init_with(e_nose_edges_ok2), ABS_PARAM_OK);
+    assert_int_equal(init_with(e_nose_drop_lo), ABS_PARAM_SPEED);
+    assert_int_equal(init_with(e_nose_drop_hi), ABS_PARAM_SPEED);
+    assert_int_equal(init_with(e_nose_drop_edges_lo), ABS_PARAM_OK);
+    assert_int_equal(init_with(e_nose_drop_edges_hi), ABS_PARAM_OK);
     assert_int_equal(init_with(e_wheel_dead_lo), ABS_PARAM_SPEED);
     assert_int_equal(init_with(e_wheel_dead_hi), ABS_PARAM_SPEED);
     assert_int_equal(init_with(e_over_lo), ABS_PARAM_LOCK);
