@@ -31,6 +31,14 @@ void cli_print_help(void);
  * is missing (message printed). */
 int cli_take_out_option(int argc, char **argv, int *i, const char **out_dir);
 
+/* Worker processes by default: the online cores (at most the pool's limit). */
+unsigned cli_default_jobs(void);
+
+/* -j N, -jN, --jobs N, --jobs=N at argv[*i] of command cmd: 1 consumed
+ * (*i advanced past a separate value), 0 not this option, -1 bad value
+ * (message printed). */
+int cli_take_jobs(const char *cmd, int argc, char **argv, int *i, unsigned *jobs);
+
 /* snprintf into buf; on truncation the text ends in "..." so a cut
  * message is recognisable. */
 void cli_set_msg(char *buf, size_t len, const char *fmt, ...)

@@ -11,7 +11,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "campaign_outdir.h"
 #include "campaign_pool.h"
@@ -35,46 +34,6 @@ typedef struct campaign {
     campaign_outdir_t *out; /* NULL without --out */
     int status;             /* worst exit code so far */
 } campaign_t;
-
-static unsigned default_jobs(void)
-{
-    long cores = sysconf(_SC_NPROCESSORS_ONLN);
-    if (cores < 1) {
-        return 1;
-    }
-    return cores > CAMPAIGN_POOL_MAX_WORKERS ? CAMPAIGN_POOL_MAX_WORKERS : (unsigned)cores;
-}
-
-/* -j N, -jN, --jobs N, --jobs=N at argv[*i]: 1 consumed, 0 not this
- * option, -1 bad value (message printed). */
-static int take_jobs(int argc, char **argv, int *i, unsigned *jobs)
-{
-    const char *arg = argv[*i];
-    const char *value = NULL;
-    if (strcmp(arg, "-j") == 0 || strcmp(arg, "--jobs") == 0) {
-        if (*i + 1 >= argc) {
-            (void)fprintf(stderr, "skidproof campaign: %s needs a number of jobs\n", arg);
-            return -1;
-        }
-        value = argv[++(*i)];
-    } else if (strncmp(arg, "-j", 2) == 0) { /* -jN: "-j" alone was taken above */
-        value = arg + 2;
-    } else if (strncmp(arg, "--jobs=", 7) == 0) {
-        value = arg + 7;
-    } else {
-        return 0;
-    }
-    char *end = NULL;
-    long n = strtol(value, &end, 10);
-    if (end == value || *end != '\0' || n < 1 || n > CAMPAIGN_POOL_MAX_WORKERS) {
-        (void)fprintf(stderr,
-                      "skidproof campaign: -j: value '%s': not a whole number in [1, %d]\n",
-                      value, CAMPAIGN_POOL_MAX_WORKERS);
-        return -1;
-    }
-    *jobs = (unsigned)n;
-    return 1;
-}
 
 /* --progress, --quiet, --resume: 1 consumed, 0 not one of them. */
 static int take_flag(const char *arg, options_t *opt)
@@ -100,7 +59,7 @@ static int parse_args(int argc, char **argv, scenario_list_t *list, options_t *o
     for (int i = 1; i < argc; i++) {
         int took = cli_take_out_option(argc, argv, &i, &opt->out_dir);
         if (took == 0) {
-            took = take_jobs(argc, argv, &i, &opt->jobs);
+            took = cli_take_jobs("campaign", argc, argv, &i, &opt->jobs);
         }
         if (took == 0) {
             took = take_flag(argv[i], opt);
@@ -300,7 +259,7 @@ int cli_cmd_campaign(int argc, char **argv)
         }
     }
     scenario_list_t list = {0};
-    options_t opt = {NULL, default_jobs(), PROGRESS_AUTO, 0};
+    options_t opt = {NULL, cli_default_jobs(), PROGRESS_AUTO, 0};
     int status = parse_args(argc, argv, &list, &opt);
     if (status != CLI_EXIT_OK) {
         scenario_list_free(&list);
