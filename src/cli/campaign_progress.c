@@ -19,6 +19,7 @@ void campaign_progress_init(campaign_progress_t *p, FILE *fp, progress_mode_t mo
                             size_t total, size_t skipped)
 {
     p->fp = fp;
+    p->label = "campaign";
     p->tty = isatty(fileno(fp));
     p->shown = mode == PROGRESS_FORCED || (mode == PROGRESS_AUTO && p->tty);
     p->total = total;
@@ -43,8 +44,8 @@ static void draw(campaign_progress_t *p)
         (void)snprintf(eta, sizeof eta, "ETA %.0f s", (double)(p->total - p->done) / rate_per_s);
     }
     /* \033[K clears what a longer earlier line left on the terminal. */
-    (void)fprintf(p->fp, "%scampaign: %zu/%zu done%s, %zu failed, %.1f runs/s, %s%s",
-                  p->tty ? "\r" : "", p->done, p->total, skipped, p->failed, rate_per_s, eta,
+    (void)fprintf(p->fp, "%s%s: %zu/%zu done%s, %zu failed, %.1f runs/s, %s%s",
+                  p->tty ? "\r" : "", p->label, p->done, p->total, skipped, p->failed, rate_per_s, eta,
                   p->tty ? "\033[K" : "\n");
     (void)fflush(p->fp);
     p->drawn_s = now_s;

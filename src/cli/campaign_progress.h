@@ -19,6 +19,7 @@ typedef enum progress_mode {
 
 typedef struct campaign_progress {
     FILE *fp;
+    const char *label; /* the line's first word: "campaign" unless the caller sets it */
     int shown;        /* 0: every call is a no-op */
     int tty;          /* redraw in place */
     size_t total;     /* runs to do (skipped ones excluded) */
