@@ -256,29 +256,50 @@ static int resolve_external(const check_ctx_t *c, scenario_file_t *f)
     return 0;
 }
 
-int scenario_file_load(const char *path, scenario_file_t *f, char *err, size_t err_len)
+int scenario_file_load_ext(const char *path, scenario_file_t *f, const ini_delegate_t *extra,
+                           size_t extra_count, ini_seen_t *seen, char *err, size_t err_len)
 {
-    static ini_seen_t seen; /* large; the loader is not re-entrant anyway (inih globals) */
     scenario_file_default(f);
-    const ini_delegate_t delegates[] = {{"abs", abs_delegate, &f->sc.abs},
-                                        {"external", hil_external_set, &f->external}};
+    ini_delegate_t delegates[2 + SCENARIO_EXTRA_SECTIONS_MAX] = {
+        {"abs", abs_delegate, &f->sc.abs}, {"external", hil_external_set, &f->external}};
+    size_t n = 2;
+    if (extra_count > SCENARIO_EXTRA_SECTIONS_MAX) {
+        (void)snprintf(err, err_len, "%s: too many extra sections", path);
+        return -1;
+    }
+    for (size_t i = 0; i < extra_count; i++) {
+        delegates[n++] = extra[i];
+    }
     const ini_schema_t schema = {
         .keys = scenario_keys,
         .key_count = scenario_key_count,
         .target = f,
         .delegates = delegates,
-        .delegate_count = sizeof delegates / sizeof delegates[0],
+        .delegate_count = n,
     };
-    if (ini_load(path, &schema, &seen, err, err_len) != 0) {
+    if (ini_load(path, &schema, seen, err, err_len) != 0) {
         return -1;
     }
     if (fill_labels(path, f, err, err_len) != 0) {
         return -1;
     }
-    const check_ctx_t c = {path, &seen, err, err_len};
+    const check_ctx_t c = {path, seen, err, err_len};
     if (resolve_external(&c, f) != 0) {
         return -1;
     }
+    return check_cross_fields(&c, f);
+}
+
+int scenario_file_load(const char *path, scenario_file_t *f, char *err, size_t err_len)
+{
+    static ini_seen_t seen; /* large; the loader is not re-entrant anyway (inih globals) */
+    return scenario_file_load_ext(path, f, NULL, 0, &seen, err, err_len);
+}
+
+int scenario_file_check(const char *path, const ini_seen_t *seen, const scenario_file_t *f,
+                        char *err, size_t err_len)
+{
+    const check_ctx_t c = {path, seen, err, err_len};
     return check_cross_fields(&c, f);
 }
 

@@ -12,6 +12,7 @@
 #include <stdio.h>
 
 #include "hil_external.h"
+#include "ini_loader.h"
 #include "key_table.h"
 #include "scenario.h"
 
@@ -41,6 +42,22 @@ void scenario_file_default(scenario_file_t *f);
 /* Load path over the defaults, then run the cross-field checks.
  * 0 ok; -1 on error with "path:line: [section] key: reason" in err. */
 int scenario_file_load(const char *path, scenario_file_t *f, char *err, size_t err_len);
+
+/* Sections a caller may add to a scenario file (scenario_file_load_ext). */
+#define SCENARIO_EXTRA_SECTIONS_MAX 2
+
+/* scenario_file_load with extra delegated sections (the [dispersion] of a
+ * Monte-Carlo spec, which is a scenario file plus that section); seen
+ * receives what the file set, with lines, for later messages. */
+int scenario_file_load_ext(const char *path, scenario_file_t *f, const ini_delegate_t *extra,
+                           size_t extra_count, ini_seen_t *seen, char *err, size_t err_len);
+
+/* The cross-field checks of scenario_file_load, again, on a scenario whose
+ * values changed after loading (a Monte-Carlo sample): the relations that
+ * single-key ranges cannot express. Messages name path and the lines of
+ * seen. 0 ok, -1 with the message in err. */
+int scenario_file_check(const char *path, const ini_seen_t *seen, const scenario_file_t *f,
+                        char *err, size_t err_len);
 
 /* Same, for callers that need only the simulation input. */
 int scenario_load(const char *path, scenario_t *sc, char *err, size_t err_len);
