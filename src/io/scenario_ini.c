@@ -299,6 +299,7 @@ int scenario_file_load(const char *path, scenario_file_t *f, char *err, size_t e
 int scenario_file_check(const char *path, const ini_seen_t *seen, const scenario_file_t *f,
                         char *err, size_t err_len)
 {
+    err[0] = '\0'; /* no stale message when the checks pass (err_len > 0, as for ini_load) */
     const check_ctx_t c = {path, seen, err, err_len};
     return check_cross_fields(&c, f);
 }
