@@ -27,6 +27,15 @@ void cli_print_help(void)
         "                                    (default: when stderr is a terminal)\n"
         "    --resume                        skip runs the manifest lists as complete\n"
         "                                    for an unchanged scenario file\n"
+        "  mc SPEC.ini --samples N --out DIR Monte-Carlo: N samples of SPEC.ini, its\n"
+        "                                    [dispersion] keys drawn from (seed, sample);\n"
+        "                                    write DIR/samples.csv (a row per sample) and\n"
+        "                                    DIR/stats.json (the DIR is locked)\n"
+        "    --seed S                        the run's seed, 0..4294967295 (default 1)\n"
+        "    --runway-m M                    runway available: P(stop beyond M) in stats\n"
+        "    -j N, --progress | --quiet      as for campaign; results do not depend on N\n"
+        "    --sample K                      sample K alone: DIR/sample_K/scenario.ini,\n"
+        "                                    trace.csv, summary.json; its row on stdout\n"
         "  keys                              print the scenario key reference (Markdown)\n"
         "  unit --listen unix:PATH|tcp:HOST:PORT\n"
         "                                    serve the controller as a unit of its own\n"
@@ -48,7 +57,8 @@ void cli_print_help(void)
         "     malformed or out-of-range value; the message names file:line: [section] key)\n"
         "  3  output error (cannot create or write under --out, or another\n"
         "     campaign holds its lock)\n"
-        "  a campaign exits with the highest status of its scenarios;\n"
+        "  a campaign exits with the highest status of its scenarios; mc exits 1\n"
+        "  when a sample failed (its row says INVALID or SIM-FAIL; outputs written);\n"
         "  130 / 143 when stopped by SIGINT / SIGTERM.\n"
         "\n"
         "Scenario keys: docs/scenarios.md (or `skidproof keys`).\n",
@@ -116,6 +126,9 @@ int main(int argc, char **argv)
     }
     if (strcmp(cmd, "campaign") == 0) {
         return cli_cmd_campaign(argc - 1, argv + 1);
+    }
+    if (strcmp(cmd, "mc") == 0) {
+        return cli_cmd_mc(argc - 1, argv + 1);
     }
     if (strcmp(cmd, "unit") == 0) {
         return cli_cmd_unit(argc - 1, argv + 1);
