@@ -68,6 +68,9 @@ static int find_key(const dispersion_t *d, const char *name, dispersion_entry_t 
 static int parse_call(const char *text, dispersion_entry_t *e, char *msg, size_t msg_len)
 {
     char buf[256];
+    while (*text == ' ' || *text == '\t') {
+        text++;
+    }
     size_t len = strlen(text);
     while (len > 0 && (text[len - 1] == ' ' || text[len - 1] == '\t')) {
         len--;
