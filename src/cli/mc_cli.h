@@ -13,7 +13,7 @@
 #include "campaign_progress.h"
 #include "mc_spec.h"
 
-#define MC_SAMPLES_MAX 100000000UL /* --samples: 7.2 GB of stored metrics at the limit */
+#define MC_SAMPLES_MAX 100000000UL /* --samples: 8 GB of stored metrics at the limit */
 #define MC_SAMPLES_CSV "samples.csv"
 #define MC_STATS_JSON "stats.json"
 #define MC_SAMPLE_INI "scenario.ini"

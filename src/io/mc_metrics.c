@@ -26,13 +26,15 @@ static double ideal_stop(const sim_summary_t *s) { return s->ideal_stop_distance
 static double locked_time(const sim_summary_t *s) { return s->locked_wheel_time_s; }
 static double max_slip(const sim_summary_t *s) { return s->max_slip_after_spinup; }
 static double efficiency(const sim_summary_t *s) { return s->antiskid_efficiency; }
+static double td_time(const sim_summary_t *s) { return s->touchdown_time_s; }
 static double td_speed(const sim_summary_t *s) { return s->touchdown_speed_mps; }
 static double td_sink(const sim_summary_t *s) { return s->touchdown_sink_rate_mps; }
 static double violations(const sim_summary_t *s) { return (double)mc_violation_count(s); }
 
-/* The touchdown speed and sink rate are outputs, not inputs: [touchdown]
- * sets the state at the start of the run, and the flare before contact
- * depends on mass and wind (issue 16 item 6). */
+/* The touchdown time, speed and sink rate are outputs, not inputs:
+ * [touchdown] sets the state at the start of the run, and the flare before
+ * contact depends on mass, speed and wind (issue 16 item 6); a late
+ * touchdown shows a sample that floated. */
 const mc_metric_t mc_metrics[] = {
     {"stop_distance_m", 1, stop_distance},
     {"stop_time_s", 1, stop_time},
@@ -40,6 +42,7 @@ const mc_metric_t mc_metrics[] = {
     {"locked_wheel_time_s", 0, locked_time},
     {"max_slip_after_spinup", 0, max_slip},
     {"antiskid_efficiency", 0, efficiency},
+    {"touchdown_time_s", 0, td_time},
     {"touchdown_speed_mps", 0, td_speed},
     {"touchdown_sink_rate_mps", 0, td_sink},
     {"violations_count", 0, violations},

@@ -2,12 +2,12 @@
  * mc_stats.h -- the statistics of a Monte-Carlo run (stats.json).
  *
  * Percentiles are exact: each metric's values are stored (8 bytes per
- * metric per sample, mc_metric_count metrics: 72 bytes per sample, 7.2 MB
+ * metric per sample, mc_metric_count metrics: 80 bytes per sample, 8 MB
  * for 100,000 samples), sorted once at the end, and read with GSL's
  * gsl_stats_quantile_from_sorted_data (linear interpolation between order
  * statistics, Hyndman-Fan type 7). A streaming estimator (P^2, gsl_rstat)
  * would keep memory constant but gives no confidence interval and is
- * poor at p1/p99 for a few hundred samples; 72 B per sample is far below
+ * poor at p1/p99 for a few hundred samples; 80 B per sample is far below
  * what one worker process costs.
  *
  * The confidence interval of percentile p is distribution-free: the order

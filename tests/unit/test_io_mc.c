@@ -511,7 +511,7 @@ static void test_stats_and_outputs(void **state)
     assert_int_equal(ms.n, 3);
     assert_true(ms.min == 800.0 && ms.max == 1000.0 && ms.mean == 900.0 && ms.sd == 100.0);
     assert_true(ms.q[2].value == 900.0);
-    mc_stats_metric(&st, 6, &ms); /* touchdown_speed_mps: the capacity */
+    mc_stats_metric(&st, 7, &ms); /* touchdown_speed_mps: the capacity */
     assert_int_equal(ms.n, 3);
     mc_stats_metric(&st, 2, &ms); /* ideal_stop_distance_m: all NaN */
     assert_int_equal(ms.n, 0);
@@ -579,9 +579,9 @@ static void test_samples_csv_rows(void **state)
     assert_non_null(strstr(text, "sample,runway.mu_max,sim.plant_substeps,status,stopped,"
                                  "wheels_locked,stop_distance_m,"));
     assert_non_null(strstr(text, "\n0,0.30000000000000004,3,ok,1,0,812.25,20,,0,0,0.94999999999999996,"
-                                 "69,0,2,SR-05 SYS-01\n"));
-    assert_non_null(strstr(text, "\n1,0.30000000000000004,3,INVALID,,,,,,,,,,,,\n"));
-    assert_non_null(strstr(text, "\n2,0.30000000000000004,3,SIM-FAIL,,,,,,,,,,,,\n"));
+                                 "0,69,0,2,SR-05 SYS-01\n"));
+    assert_non_null(strstr(text, "\n1,0.30000000000000004,3,INVALID,,,,,,,,,,,,,\n"));
+    assert_non_null(strstr(text, "\n2,0.30000000000000004,3,SIM-FAIL,,,,,,,,,,,,,\n"));
     /* every row has the header's number of fields */
     size_t commas[4] = {0};
     size_t row = 0;
