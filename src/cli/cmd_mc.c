@@ -188,11 +188,17 @@ int cli_cmd_mc(int argc, char **argv)
         (void)fprintf(stderr, "skidproof: %s\n", err);
         return CLI_EXIT_USAGE;
     }
+    gsl_rng *rng = dispersion_rng_alloc();
+    if (rng == NULL) {
+        (void)fprintf(stderr, "skidproof: mc: out of memory for the generator\n");
+        return CLI_EXIT_SIM;
+    }
     int lock_fd = -1;
     status = open_out(opt.out_dir, &lock_fd);
     if (status == CLI_EXIT_OK) {
-        status = opt.sample >= 0 ? mc_run_sample(&spec, &opt) : mc_run_all(&spec, &opt);
+        status = opt.sample >= 0 ? mc_run_sample(&spec, &opt, rng) : mc_run_all(&spec, &opt, rng);
     }
     out_dir_unlock(lock_fd);
+    gsl_rng_free(rng);
     return status;
 }

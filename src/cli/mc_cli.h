@@ -30,14 +30,15 @@ typedef struct mc_options {
 } mc_options_t;
 
 /* Every sample through the worker pool into DIR/samples.csv and
- * DIR/stats.json (the directory exists and is locked). Returns the exit
+ * DIR/stats.json (the directory exists and is locked); rng from
+ * dispersion_rng_alloc (each worker reseeds its own copy). Returns the exit
  * status: 0, 1 when a sample failed (the outputs are still written), 3 on
  * an output error, 128 + signal when stopped (no outputs). */
-int mc_run_all(const mc_spec_t *spec, const mc_options_t *opt);
+int mc_run_all(const mc_spec_t *spec, const mc_options_t *opt, gsl_rng *rng);
 
 /* Sample opt->sample alone into DIR/sample_K/ (scenario.ini, trace.csv,
  * summary.json) and its samples.csv row on stdout. Exit status as
  * mc_run_all. */
-int mc_run_sample(const mc_spec_t *spec, const mc_options_t *opt);
+int mc_run_sample(const mc_spec_t *spec, const mc_options_t *opt, gsl_rng *rng);
 
 #endif /* SKIDPROOF_MC_CLI_H */

@@ -32,6 +32,7 @@ typedef struct mc_batch_result {
 typedef struct mc_ctx {
     const mc_spec_t *spec;
     const mc_options_t *opt;
+    gsl_rng *rng;
     size_t first;                        /* sample index of the batch's slot 0 */
     mc_batch_result_t batch[MC_BATCH];
     size_t messages;                     /* failure messages printed */
@@ -46,11 +47,7 @@ static void work(size_t job, void *ctx, run_result_t *r)
     double values[DISPERSION_MAX];
     char msg[RUN_ERR_MAX];
     memset(r, 0, sizeof *r);
-    if (dispersion_draw(&c->spec->disp, c->opt->seed, job, values) != 0) {
-        cli_set_msg(r->err, sizeof r->err, "sample %zu: cannot allocate the generator", job);
-        r->status = CLI_EXIT_SIM;
-        return;
-    }
+    dispersion_draw(&c->spec->disp, c->rng, c->opt->seed, job, values);
     if (mc_spec_sample(c->spec, values, &f, msg, sizeof msg) != 0) {
         cli_set_msg(r->err, sizeof r->err, "sample %zu: drawn values refused: %s", job, msg);
         r->status = CLI_EXIT_USAGE;
@@ -87,24 +84,21 @@ static void on_killed(size_t job, void *ctx)
 
 /* The batch's rows in index order, and its samples into the statistics.
  * A failed write leaves csv's error flag set: the commit reports it. */
-static int flush_batch(mc_ctx_t *c, size_t n, FILE *csv, mc_stats_t *st)
+static void flush_batch(mc_ctx_t *c, size_t n, FILE *csv, mc_stats_t *st)
 {
     for (size_t i = 0; i < n; i++) {
         const mc_batch_result_t *b = &c->batch[i];
         double values[DISPERSION_MAX];
         /* the worker's draw again: a pure function of (seed, k) */
-        if (dispersion_draw(&c->spec->disp, c->opt->seed, c->first + i, values) != 0) {
-            return -1;
-        }
+        dispersion_draw(&c->spec->disp, c->rng, c->opt->seed, c->first + i, values);
         (void)mc_samples_csv_row(csv, &c->spec->disp, c->first + i, values, b->status,
                                  &b->summary);
         mc_stats_add(st, b->status, &b->summary);
     }
-    return 0;
 }
 
 /* Every batch; the signal that stopped the run, -1 if no worker could
- * start or a row could not be drawn, 0 when all ran. */
+ * start, 0 when all ran. */
 static int run_batches(mc_ctx_t *c, FILE *csv, mc_stats_t *st)
 {
     static size_t jobs[MC_BATCH];
@@ -119,8 +113,8 @@ static int run_batches(mc_ctx_t *c, FILE *csv, mc_stats_t *st)
             jobs[i] = c->first + i;
         }
         rc = campaign_pool_run(jobs, n, c->opt->jobs, &ops, &progress);
-        if (rc == 0 && flush_batch(c, n, csv, st) != 0) {
-            rc = -1;
+        if (rc == 0) {
+            flush_batch(c, n, csv, st);
         }
     }
     campaign_progress_finish(&progress);
@@ -158,7 +152,7 @@ static void print_summary(const mc_options_t *opt, mc_stats_t *st)
                  MC_STATS_JSON);
 }
 
-static int write_outputs(mc_ctx_t *c, out_set_t *set, FILE *csv, mc_stats_t *st)
+static int write_outputs(mc_ctx_t *c, out_set_t *set, FILE *csv, FILE *json, mc_stats_t *st)
 {
     char err[RUN_ERR_MAX];
     int rc = run_batches(c, csv, st);
@@ -174,14 +168,11 @@ static int write_outputs(mc_ctx_t *c, out_set_t *set, FILE *csv, mc_stats_t *st)
         (void)fprintf(stderr, "skidproof: mc: the samples could not be run\n");
         return CLI_EXIT_SIM;
     }
-    FILE *json = out_set_open(set, c->opt->out_dir, MC_STATS_JSON, err, sizeof err);
     const mc_run_info_t info = {c->opt->spec_path, c->opt->samples, c->opt->seed};
-    if (json != NULL) {
-        /* a failed write leaves the stream's error flag set: the commit
-         * reports it */
-        (void)mc_stats_json_write(json, st, &info, &c->spec->disp);
-    }
-    if (json == NULL || out_set_commit(set, err, sizeof err) != 0) {
+    /* a failed write leaves the stream's error flag set: the commit
+     * reports it */
+    (void)mc_stats_json_write(json, st, &info, &c->spec->disp);
+    if (out_set_commit(set, err, sizeof err) != 0) {
         out_set_abort(set);
         (void)fprintf(stderr, "skidproof: %s\n", err);
         return CLI_EXIT_OUTPUT;
@@ -194,12 +185,13 @@ static int write_outputs(mc_ctx_t *c, out_set_t *set, FILE *csv, mc_stats_t *st)
     return st->ok == st->samples ? CLI_EXIT_OK : CLI_EXIT_SIM;
 }
 
-int mc_run_all(const mc_spec_t *spec, const mc_options_t *opt)
+int mc_run_all(const mc_spec_t *spec, const mc_options_t *opt, gsl_rng *rng)
 {
     static mc_ctx_t c;
     memset(&c, 0, sizeof c);
     c.spec = spec;
     c.opt = opt;
+    c.rng = rng;
     mc_stats_t st;
     if (mc_stats_init(&st, opt->samples, opt->runway_m) != 0) {
         (void)fprintf(stderr, "skidproof: mc: out of memory for the metrics of %zu samples "
@@ -209,13 +201,18 @@ int mc_run_all(const mc_spec_t *spec, const mc_options_t *opt)
     char err[RUN_ERR_MAX];
     out_set_t set;
     out_set_init(&set);
+    /* both temporaries first: a directory that cannot take them fails
+     * before any sample runs */
     FILE *csv = out_set_open(&set, opt->out_dir, MC_SAMPLES_CSV, err, sizeof err);
+    FILE *json = csv != NULL ? out_set_open(&set, opt->out_dir, MC_STATS_JSON, err, sizeof err)
+                             : NULL;
     int status = CLI_EXIT_OUTPUT;
-    if (csv == NULL) {
+    if (json == NULL) {
+        out_set_abort(&set);
         (void)fprintf(stderr, "skidproof: %s\n", err);
     } else {
         (void)mc_samples_csv_header(csv, &spec->disp); /* errors: at the commit */
-        status = write_outputs(&c, &set, csv, &st);
+        status = write_outputs(&c, &set, csv, json, &st);
     }
     mc_stats_free(&st);
     return status;

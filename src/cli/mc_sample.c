@@ -48,24 +48,23 @@ static int write_scenario(const mc_spec_t *spec, const mc_options_t *opt, const 
     return CLI_EXIT_OK;
 }
 
-int mc_run_sample(const mc_spec_t *spec, const mc_options_t *opt)
+int mc_run_sample(const mc_spec_t *spec, const mc_options_t *opt, gsl_rng *rng)
 {
     static scenario_file_t f;
     static run_result_t r;
     double values[DISPERSION_MAX];
     char dir[OUT_PATH_MAX];
-    char name[64];
     char path[OUT_PATH_MAX];
     char err[RUN_ERR_MAX];
     size_t k = (size_t)opt->sample;
-    (void)snprintf(name, sizeof name, "sample_%zu", k);
-    if (out_path_join(dir, sizeof dir, opt->out_dir, name) != 0
-        || out_path_join(path, sizeof path, dir, MC_SAMPLE_INI) != 0) {
-        return fail(CLI_EXIT_OUTPUT, "output path too long");
+    int n = snprintf(path, sizeof path, "%s/sample_%zu/%s", opt->out_dir, k, MC_SAMPLE_INI);
+    if ((size_t)n >= sizeof path) {
+        (void)fprintf(stderr, "skidproof: %s/sample_%zu/%s: path too long\n", opt->out_dir, k,
+                      MC_SAMPLE_INI);
+        return CLI_EXIT_OUTPUT;
     }
-    if (dispersion_draw(&spec->disp, opt->seed, k, values) != 0) {
-        return fail(CLI_EXIT_SIM, "cannot allocate the generator");
-    }
+    (void)snprintf(dir, sizeof dir, "%s/sample_%zu", opt->out_dir, k); /* a prefix of path */
+    dispersion_draw(&spec->disp, rng, opt->seed, k, values);
     int status = write_scenario(spec, opt, values, dir);
     if (status != CLI_EXIT_OK) {
         return status;
@@ -81,9 +80,9 @@ int mc_run_sample(const mc_spec_t *spec, const mc_options_t *opt)
         }
         sample_status = MC_SAMPLE_SIM_FAILED;
     }
-    if (mc_samples_csv_header(stdout, &spec->disp) != 0
-        || mc_samples_csv_row(stdout, &spec->disp, k, values, sample_status, &r.summary) != 0
-        || fflush(stdout) != 0) {
+    (void)mc_samples_csv_header(stdout, &spec->disp);
+    (void)mc_samples_csv_row(stdout, &spec->disp, k, values, sample_status, &r.summary);
+    if (fflush(stdout) != 0 || ferror(stdout)) {
         return fail(CLI_EXIT_OUTPUT, "stdout: write error");
     }
     return sample_status == MC_SAMPLE_OK ? CLI_EXIT_OK : CLI_EXIT_SIM;

@@ -24,6 +24,20 @@ static const dist_form_t forms[] = {
 };
 #define FORM_COUNT (sizeof forms / sizeof forms[0])
 
+static int is_blank(char c)
+{
+    return c == ' ' || c == '\t';
+}
+
+/* len without the blanks that end text[0..len). */
+static size_t trim_end(const char *text, size_t len)
+{
+    while (len > 0 && is_blank(text[len - 1])) {
+        len--;
+    }
+    return len;
+}
+
 void dispersion_init(dispersion_t *d, const key_desc_t *keys, size_t key_count)
 {
     memset(d, 0, sizeof *d);
@@ -68,23 +82,15 @@ static int find_key(const dispersion_t *d, const char *name, dispersion_entry_t 
 static int parse_call(const char *text, dispersion_entry_t *e, char *msg, size_t msg_len)
 {
     char buf[256];
-    while (*text == ' ' || *text == '\t') {
-        text++;
-    }
-    size_t len = strlen(text);
-    while (len > 0 && (text[len - 1] == ' ' || text[len - 1] == '\t')) {
-        len--;
-    }
+    text += strspn(text, " \t");
+    size_t len = trim_end(text, strlen(text));
     const char *open = strchr(text, '(');
-    if (len >= sizeof buf || open == NULL || len == 0 || text[len - 1] != ')') {
+    if (len >= sizeof buf || open == NULL || text[len - 1] != ')') {
         (void)snprintf(msg, msg_len, "value '%s': expected normal(...), uniform(...), "
                        "triangular(...) or choice(...)", text);
         return -1;
     }
-    size_t name_len = (size_t)(open - text);
-    while (name_len > 0 && (text[name_len - 1] == ' ' || text[name_len - 1] == '\t')) {
-        name_len--;
-    }
+    size_t name_len = trim_end(text, (size_t)(open - text));
     const dist_form_t *form = NULL;
     for (size_t i = 0; i < FORM_COUNT; i++) {
         if (strlen(forms[i].name) == name_len && strncmp(forms[i].name, text, name_len) == 0) {
@@ -220,12 +226,14 @@ int dispersion_set(void *target, const char *name, const char *text, char *msg,
 
 void dispersion_describe(const dispersion_entry_t *e, char *buf, size_t len)
 {
-    size_t used = 0;
-    int n = snprintf(buf, len, "%s(", forms[e->kind].name);
-    for (size_t i = 0; n >= 0 && (size_t)n < len - used && i <= e->n_args; i++) {
-        used += (size_t)n;
-        n = i < e->n_args ? snprintf(buf + used, len - used, "%s%.9g", i > 0 ? ", " : "", e->arg[i])
-                          : snprintf(buf + used, len - used, ")");
+    /* snprintf returns what it would have written: once used reaches len
+     * the text is cut and nothing more is appended */
+    size_t used = (size_t)snprintf(buf, len, "%s(", forms[e->kind].name);
+    for (size_t i = 0; i < e->n_args && used < len; i++) {
+        used += (size_t)snprintf(buf + used, len - used, "%s%.9g", i > 0 ? ", " : "", e->arg[i]);
+    }
+    if (used < len) {
+        (void)snprintf(buf + used, len - used, ")");
     }
 }
 
@@ -233,7 +241,7 @@ int dispersion_format(const dispersion_entry_t *e, double v, char *buf, size_t l
 {
     int n = e->desc->type == KEY_INT ? snprintf(buf, len, "%.0f", v)
                                      : snprintf(buf, len, "%.17g", v);
-    return n < 0 || (size_t)n >= len ? -1 : 0;
+    return (size_t)n >= len ? -1 : 0; /* (a negative n, never seen, is huge here) */
 }
 
 int dispersion_apply(const dispersion_t *d, const double *values, void *target, char *msg,

@@ -25,6 +25,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include <gsl/gsl_rng.h>
+
 #include "ini_loader.h"
 #include "key_table.h"
 
@@ -88,10 +90,15 @@ int dispersion_apply(const dispersion_t *d, const double *values, void *target, 
  * no two samples of one run (k < 2^32) share a seed. */
 uint32_t dispersion_sample_seed(uint32_t seed, uint64_t k);
 
-/* Draw sample k's values (entry order) into values[0..d->count): a GSL
- * mt19937 generator seeded with dispersion_sample_seed(seed, k), one draw
- * per entry in file order. An integer key's value is rounded. Returns 0,
- * -1 if the generator cannot be allocated. */
-int dispersion_draw(const dispersion_t *d, uint32_t seed, uint64_t k, double *values);
+/* The generator the draws need (GSL's mt19937), allocated once by the
+ * caller and reseeded for every sample; NULL when out of memory. Free it
+ * with gsl_rng_free. */
+gsl_rng *dispersion_rng_alloc(void);
+
+/* Draw sample k's values (entry order) into values[0..d->count): r (from
+ * dispersion_rng_alloc) seeded with dispersion_sample_seed(seed, k), one
+ * draw per entry in file order. An integer key's value is rounded. */
+void dispersion_draw(const dispersion_t *d, gsl_rng *r, uint32_t seed, uint64_t k,
+                     double *values);
 
 #endif /* SKIDPROOF_DISPERSION_H */

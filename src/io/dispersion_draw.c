@@ -4,7 +4,6 @@
 
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_randist.h>
-#include <gsl/gsl_rng.h>
 
 #include "dispersion.h"
 
@@ -53,12 +52,14 @@ static double draw_one(const dispersion_entry_t *e, gsl_rng *r)
     }
 }
 
-int dispersion_draw(const dispersion_t *d, uint32_t seed, uint64_t k, double *values)
+gsl_rng *dispersion_rng_alloc(void)
 {
-    gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
-    if (r == NULL) {
-        return -1;
-    }
+    return gsl_rng_alloc(gsl_rng_mt19937);
+}
+
+void dispersion_draw(const dispersion_t *d, gsl_rng *r, uint32_t seed, uint64_t k,
+                     double *values)
+{
     gsl_rng_set(r, dispersion_sample_seed(seed, k));
     for (size_t i = 0; i < d->count; i++) {
         const dispersion_entry_t *e = &d->e[i];
@@ -68,6 +69,4 @@ int dispersion_draw(const dispersion_t *d, uint32_t seed, uint64_t k, double *va
         double v = fmin(fmax(draw_one(e, r), e->lo), e->hi);
         values[i] = e->desc->type == KEY_INT ? round(v) : v;
     }
-    gsl_rng_free(r);
-    return 0;
 }

@@ -14,14 +14,6 @@ typedef struct rewrite {
     int failed; /* a write failed */
 } rewrite_t;
 
-static const char *skip_blank(const char *s)
-{
-    while (*s == ' ' || *s == '\t') {
-        s++;
-    }
-    return s;
-}
-
 static void put(rewrite_t *w, const char *a, const char *b, const char *c)
 {
     if (fprintf(w->out, "%s%s%s", a, b, c) < 0) {
@@ -36,14 +28,10 @@ static void put_value(rewrite_t *w, const ini_subst_t *s)
     }
 }
 
-/* "[name]..." -> name into buf. */
+/* "[name]..." -> name into buf (the loader has checked the header). */
 static void section_name(const char *t, char *buf, size_t len)
 {
-    const char *close = strchr(t, ']');
-    size_t n = close != NULL ? (size_t)(close - t - 1) : 0;
-    n = n < len ? n : len - 1;
-    memcpy(buf, t + 1, n);
-    buf[n] = '\0';
+    (void)snprintf(buf, len, "%.*s", (int)strcspn(t + 1, "]"), t + 1);
 }
 
 /* The substitution for the key of line t in section, or -1. */
@@ -53,8 +41,8 @@ static int find_subst(const rewrite_t *w, const char *section, const char *t)
     if (t[key_len] == '\0') {
         return -1; /* not a key = value line */
     }
-    while (key_len > 0 && (t[key_len - 1] == ' ' || t[key_len - 1] == '\t')) {
-        key_len--;
+    while (key_len > 0 && strchr(" \t", t[key_len - 1]) != NULL) {
+        key_len--; /* t[key_len - 1] is never the terminator here */
     }
     for (size_t i = 0; i < w->n; i++) {
         const ini_subst_t *s = &w->subs[i];
@@ -99,7 +87,7 @@ static void copy_lines(rewrite_t *w, FILE *in, const char *drop)
             text += 3;
         }
         first = 0;
-        const char *t = skip_blank(text);
+        const char *t = text + strspn(text, " \t");
         if (*t == '[') {
             section_name(t, section, sizeof section);
             dropping = drop != NULL && strcmp(section, drop) == 0;
@@ -107,8 +95,9 @@ static void copy_lines(rewrite_t *w, FILE *in, const char *drop)
         if (dropping) {
             continue;
         }
-        int k = *t == '[' || *t == ';' || *t == '#' ? -1 : find_subst(w, section, t);
-        if (k >= 0 && !w->done[k]) {
+        /* a header, a comment or an empty line ('\0' is in the set too) */
+        int k = strchr("[;#", *t) != NULL ? -1 : find_subst(w, section, t);
+        if (k >= 0) {
             put(w, "; ", w->note, "\n");
             put_value(w, &w->subs[k]);
             w->done[k] = 1;

@@ -5,55 +5,58 @@
 
 #include "sys_monitor.h"
 
+/* Writes are checked once, through the stream's error flag (sticky). */
 int mc_samples_csv_header(FILE *fp, const dispersion_t *d)
 {
-    int rc = fputs("sample", fp) < 0;
+    (void)fputs("sample", fp);
     for (size_t i = 0; i < d->count; i++) {
-        rc |= fprintf(fp, ",%s.%s", d->e[i].section, d->e[i].key) < 0;
+        (void)fprintf(fp, ",%s.%s", d->e[i].section, d->e[i].key);
     }
-    rc |= fputs(",status,stopped,wheels_locked", fp) < 0;
+    (void)fputs(",status,stopped,wheels_locked", fp);
     for (size_t m = 0; m < mc_metric_count; m++) {
-        rc |= fprintf(fp, ",%s", mc_metrics[m].name) < 0;
+        (void)fprintf(fp, ",%s", mc_metrics[m].name);
     }
-    rc |= fputs(",violations\n", fp) < 0;
-    return rc ? -1 : 0;
+    (void)fputs(",violations\n", fp);
+    return ferror(fp) ? -1 : 0;
 }
 
-static int num(FILE *fp, double v)
+/* ",v" with 17 digits; "," alone for a value that is not finite. */
+static void num(FILE *fp, double v)
 {
-    if (fputc(',', fp) == EOF) {
-        return -1;
+    (void)fputc(',', fp);
+    if (isfinite(v)) {
+        (void)fprintf(fp, "%.17g", v);
     }
-    return isfinite(v) && fprintf(fp, "%.17g", v) < 0 ? -1 : 0;
 }
 
 int mc_samples_csv_row(FILE *fp, const dispersion_t *d, size_t k, const double *values,
                        mc_sample_status_t status, const sim_summary_t *s)
 {
-    int rc = fprintf(fp, "%zu", k) < 0;
+    (void)fprintf(fp, "%zu", k);
     for (size_t i = 0; i < d->count; i++) {
-        rc |= num(fp, values[i]);
+        num(fp, values[i]);
     }
-    rc |= fprintf(fp, ",%s", mc_sample_status_text(status)) < 0;
-    if (status != MC_SAMPLE_OK || s == NULL) {
+    (void)fprintf(fp, ",%s", mc_sample_status_text(status));
+    if (status != MC_SAMPLE_OK) {
+        /* stopped, wheels_locked, the metrics, violations: all empty */
         for (size_t m = 0; m < mc_metric_count + 3; m++) {
-            rc |= fputc(',', fp) == EOF;
+            (void)fputc(',', fp);
         }
-        rc |= fputc('\n', fp) == EOF;
-        return rc ? -1 : 0;
+        (void)fputc('\n', fp);
+        return ferror(fp) ? -1 : 0;
     }
-    rc |= fprintf(fp, ",%d,%d", s->stopped, s->wheels_locked) < 0;
+    (void)fprintf(fp, ",%d,%d", s->stopped, s->wheels_locked);
     for (size_t m = 0; m < mc_metric_count; m++) {
-        rc |= num(fp, mc_metrics[m].get(s));
+        num(fp, mc_metrics[m].get(s));
     }
-    rc |= fputc(',', fp) == EOF;
+    (void)fputc(',', fp);
     const char *sep = "";
     for (int b = 0; sys_monitor_id(b) != NULL; b++) {
         if (s->violations & (1u << b)) {
-            rc |= fprintf(fp, "%s%s", sep, sys_monitor_id(b)) < 0;
+            (void)fprintf(fp, "%s%s", sep, sys_monitor_id(b));
             sep = " ";
         }
     }
-    rc |= fputc('\n', fp) == EOF;
-    return rc ? -1 : 0;
+    (void)fputc('\n', fp);
+    return ferror(fp) ? -1 : 0;
 }

@@ -17,11 +17,12 @@
 #include "dispersion.h"
 #include "mc_metrics.h"
 
-/* 0 ok, -1 on write error. */
+/* 0 ok, -1 when the stream's error flag is set. */
 int mc_samples_csv_header(FILE *fp, const dispersion_t *d);
 
 /* Row of sample k: values[0..d->count) as drawn, s valid when status is
- * MC_SAMPLE_OK (may be NULL otherwise). 0 ok, -1 on write error. */
+ * MC_SAMPLE_OK (may be NULL otherwise). 0 ok, -1 when the stream's error
+ * flag is set. */
 int mc_samples_csv_row(FILE *fp, const dispersion_t *d, size_t k, const double *values,
                        mc_sample_status_t status, const sim_summary_t *s);
 

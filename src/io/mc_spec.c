@@ -54,7 +54,7 @@ int mc_spec_write_sample(const mc_spec_t *spec, const double *values, size_t k, 
         subs[n++] = (ini_subst_t){e->section, e->key, text[i]};
     }
     int len = snprintf(name, sizeof name, "%s_sample_%zu", spec->base.name, k);
-    if (len > 0 && (size_t)len < sizeof name) {
+    if ((size_t)len < sizeof name) { /* else the base name is kept */
         subs[n++] = (ini_subst_t){"scenario", "name", name};
     }
     char note[96];

@@ -37,7 +37,7 @@ void mc_stats_add(mc_stats_t *st, mc_sample_status_t status, const sim_summary_t
         st->invalid++;
         return;
     }
-    if (status != MC_SAMPLE_OK || s == NULL) {
+    if (status != MC_SAMPLE_OK) {
         st->sim_failed++;
         return;
     }
@@ -56,10 +56,10 @@ void mc_stats_add(mc_stats_t *st, mc_sample_status_t status, const sim_summary_t
     }
 }
 
-/* P(X <= k), X ~ Binomial(n, p); 0 for k < 0. */
-static double binom_cdf(long k, double p, size_t n)
+/* P(X <= k), X ~ Binomial(n, p). */
+static double binom_cdf(size_t k, double p, size_t n)
 {
-    return k < 0 ? 0.0 : gsl_cdf_binomial_P((unsigned)k, p, (unsigned)n);
+    return gsl_cdf_binomial_P((unsigned)k, p, (unsigned)n);
 }
 
 /* The largest rank l in 1..n with P(X <= l-1) <= tail, 0 if none
@@ -73,7 +73,7 @@ static size_t rank_lo(double p, size_t n, double tail)
     size_t bad = n + 1;
     while (bad - good > 1) {
         size_t mid = good + (bad - good) / 2;
-        if (binom_cdf((long)mid - 1, p, n) <= tail) {
+        if (binom_cdf(mid - 1, p, n) <= tail) {
             good = mid;
         } else {
             bad = mid;
@@ -85,14 +85,14 @@ static size_t rank_lo(double p, size_t n, double tail)
 /* The smallest rank u in 1..n with P(X <= u-1) >= 1 - tail, 0 if none. */
 static size_t rank_hi(double p, size_t n, double tail)
 {
-    if (binom_cdf((long)n - 1, p, n) < 1.0 - tail) {
+    if (binom_cdf(n - 1, p, n) < 1.0 - tail) {
         return 0;
     }
     size_t bad = 0;
     size_t good = n;
     while (good - bad > 1) {
         size_t mid = bad + (good - bad) / 2;
-        if (binom_cdf((long)mid - 1, p, n) >= 1.0 - tail) {
+        if (binom_cdf(mid - 1, p, n) >= 1.0 - tail) {
             good = mid;
         } else {
             bad = mid;
@@ -121,11 +121,11 @@ void mc_quantile_estimate(const double *sorted, size_t n, double level, double c
     double upto = 1.0;  /* P(X <= rank_hi - 1) */
     if (q->rank_lo > 0) {
         q->ci_lo = sorted[q->rank_lo - 1];
-        below = binom_cdf((long)q->rank_lo - 1, level, n);
+        below = binom_cdf(q->rank_lo - 1, level, n);
     }
     if (q->rank_hi > 0) {
         q->ci_hi = sorted[q->rank_hi - 1];
-        upto = binom_cdf((long)q->rank_hi - 1, level, n);
+        upto = binom_cdf(q->rank_hi - 1, level, n);
     }
     q->coverage = upto - below;
 }

@@ -73,7 +73,7 @@ typedef struct mc_stats {
 int mc_stats_init(mc_stats_t *st, size_t capacity, double runway_m);
 void mc_stats_free(mc_stats_t *st);
 
-/* Add one sample (s may be NULL unless status is MC_SAMPLE_OK). Samples
+/* Add one sample (s is read only when status is MC_SAMPLE_OK). Samples
  * beyond the capacity are counted but not stored. An overrun is a sample
  * that stopped beyond runway_m or did not stop at all (its stop distance
  * is unknown: counted against the runway, conservatively). */

@@ -37,6 +37,9 @@
 #include "test_files.h"
 
 static dispersion_t g_disp;
+static gsl_rng *g_rng;
+
+static void summary_with(sim_summary_t *s, int stopped, double distance_m);
 
 static void scratch_path(const char *name, char *buf, size_t len)
 {
@@ -85,6 +88,16 @@ static void test_each_distribution_is_accepted(void **state)
     /* truncated descriptions stay terminated */
     dispersion_describe(&g_disp.e[0], text, 12);
     assert_int_equal(strlen(text), 11);
+    dispersion_describe(&g_disp.e[0], text, 4);
+    assert_string_equal(text, "nor");
+    dispersion_describe(&g_disp.e[1], text, 17); /* all but the ")" */
+    assert_string_equal(text, "uniform(0.3, 0.5");
+    /* the INI text of a value: 17 digits, integers whole, or too long */
+    assert_int_equal(dispersion_format(&g_disp.e[0], 0.1, text, sizeof text), 0);
+    assert_string_equal(text, "0.10000000000000001");
+    assert_int_equal(dispersion_format(&g_disp.e[3], 3.0, text, sizeof text), 0);
+    assert_string_equal(text, "3");
+    assert_int_equal(dispersion_format(&g_disp.e[0], 0.1, text, 5), -1);
 }
 
 static void test_bad_lines_are_refused(void **state)
@@ -98,6 +111,13 @@ static void test_bad_lines_are_refused(void **state)
     expect_refused("scenario.abs_unit", "choice(1, 2)", "is not a numeric key");
     expect_refused("runway.wet_speed_enabled", "choice(0, 1)", "is not a numeric key");
     expect_refused("runway.mu_max", "0.4", "expected normal(...)");
+    expect_refused("runway.mu_max", "", "expected normal(...)");
+    expect_refused("runway.mu_max", " \t ", "expected normal(...)");
+    expect_refused("runway.mu_max", "()", "unknown distribution");
+    expect_refused("a_section_name_longer_than_the_loader_would_ever_pass_on_to_us_xxxxx.mu_max",
+                   "uniform(1, 2)", "expected section.key");
+    expect_refused("runway.a_key_name_longer_than_the_loader_would_ever_pass_on_to_us_xxxxxxxx",
+                   "uniform(1, 2)", "expected section.key");
     expect_refused("runway.mu_max", "uniform(0.3, 0.5", "expected normal(...)");
     expect_refused("runway.mu_max", "gamma(2, 3)", "unknown distribution");
     expect_refused("runway.mu_max", "uniform(0.3)", "uniform(lo, hi) takes 2 arguments");
@@ -114,8 +134,10 @@ static void test_bad_lines_are_refused(void **state)
                    "argument 4 = 700000 outside the key's range [1000, 600000]");
     expect_refused("airframe.mass_kg", "normal(64000, 0, 57600, 70400)", "sd = 0 must be > 0");
     expect_refused("airframe.mass_kg", "normal(80000, 3200, 57600, 70400)", "lo <= mean <= hi");
+    expect_refused("airframe.mass_kg", "normal(50000, 3200, 57600, 70400)", "lo <= mean <= hi");
     expect_refused("airframe.mass_kg", "normal(64000, 3200, 70400, 57600)", "need lo < hi");
     expect_refused("runway.mu_max", "triangular(0.3, 0.6, 0.5)", "lo <= mode <= hi");
+    expect_refused("runway.mu_max", "triangular(0.3, 0.2, 0.5)", "lo <= mode <= hi");
     expect_refused("runway.mu_max", "triangular(0.5, 0.5, 0.5)", "need lo < hi");
     expect_refused("sim.plant_substeps", "choice(2, 2.5)", "choice value 2.5: the key is an integer");
     assert_int_equal(g_disp.count, 0);
@@ -181,7 +203,7 @@ static void draw_column(const dispersion_t *d, size_t col, double *out)
 {
     double values[DISPERSION_MAX];
     for (size_t k = 0; k < DRAWS; k++) {
-        assert_int_equal(dispersion_draw(d, 7, k, values), 0);
+        dispersion_draw(d, g_rng, 7, k, values);
         out[k] = values[col];
     }
 }
@@ -279,13 +301,13 @@ static void test_sample_depends_on_seed_and_index(void **state)
     double a[DISPERSION_MAX];
     double b[DISPERSION_MAX];
     double c[DISPERSION_MAX];
-    assert_int_equal(dispersion_draw(&g_disp, 1, 5, a), 0);
-    assert_int_equal(dispersion_draw(&g_disp, 1, 6, b), 0);
-    assert_int_equal(dispersion_draw(&g_disp, 2, 5, c), 0);
+    dispersion_draw(&g_disp, g_rng, 1, 5, a);
+    dispersion_draw(&g_disp, g_rng, 1, 6, b);
+    dispersion_draw(&g_disp, g_rng, 2, 5, c);
     assert_true(a[0] != b[0]);
     assert_true(a[0] != c[0]);
     /* the same (seed, k) again, after other draws: the same value */
-    assert_int_equal(dispersion_draw(&g_disp, 1, 5, b), 0);
+    dispersion_draw(&g_disp, g_rng, 1, 5, b);
     assert_true(a[0] == b[0]);
     /* no two samples of a run share a generator seed */
     static uint32_t seeds[100000];
@@ -338,9 +360,9 @@ static void test_sample_scenario_file(void **state)
     /* a byte-order mark, a key set in the base, a key only dispersed, a
      * second [dispersion] block, comments */
     assert_int_equal(load_spec("base.ini",
-                               "\xEF\xBB\xBF; the base\n[runway]\nmu_max = 0.4 ; wet\n"
+                               "\xEF\xBB\xBF; the base\n[runway]\nmu_max\t= 0.4 ; wet\n"
                                "[dispersion]\nrunway.mu_max = uniform(0.3, 0.5)\n"
-                               "[airframe]\n# kept\n"
+                               "[airframe]\n# kept\nchord_m = 4.17\n"
                                "[dispersion]\nairframe.mass_kg = uniform(60000, 68000)\n",
                                err, sizeof err),
                      0);
@@ -355,7 +377,7 @@ static void test_sample_scenario_file(void **state)
     assert_non_null(text);
     assert_non_null(strstr(text, "; skidproof mc: sample 12, seed 9\n; the base\n[runway]\n"
                                  "; skidproof mc: sample 12, seed 9\nmu_max = 0.34999999999999998\n"));
-    assert_non_null(strstr(text, "[airframe]\n# kept\n"));
+    assert_non_null(strstr(text, "[airframe]\n# kept\nchord_m = 4.17\n"));
     assert_non_null(strstr(text, "[airframe]\nmass_kg = 61000.5\n"));
     assert_non_null(strstr(text, "[scenario]\nname = base_sample_12\n"));
     assert_null(strstr(text, "dispersion"));
@@ -366,6 +388,40 @@ static void test_sample_scenario_file(void **state)
     assert_true(f.sc.plant.friction.mu_max_peak == 0.35);
     assert_true(f.sc.plant.airframe.mass_kg == 61000.5);
     assert_string_equal(f.name, "base_sample_12");
+}
+
+static void test_long_name_and_full_disk(void **state)
+{
+    (void)state;
+    char err[1024];
+    /* a 63-character name has no room for _sample_K: it is kept */
+    assert_int_equal(load_spec("long.ini",
+                               "[scenario]\nname = "
+                               "a_name_of_sixty_three_characters_which_is_the_most_it_can_hold\n"
+                               "[dispersion]\nrunway.mu_max = uniform(0.3, 0.5)\n",
+                               err, sizeof err),
+                     0);
+    FILE *fp = tmpfile();
+    assert_non_null(fp);
+    double values[1] = {0.4};
+    assert_int_equal(mc_spec_write_sample(&g_spec, values, 3, 1, fp, err, sizeof err), 0);
+    (void)fclose(fp);
+    /* writes to a full disk: every writer says so */
+    FILE *full = fopen("/dev/full", "w");
+    assert_non_null(full);
+    assert_int_equal(setvbuf(full, NULL, _IONBF, 0), 0);
+    sim_summary_t s;
+    summary_with(&s, 1, 800.0);
+    assert_int_equal(mc_samples_csv_header(full, &g_spec.disp), -1);
+    assert_int_equal(mc_samples_csv_row(full, &g_spec.disp, 0, values, MC_SAMPLE_OK, &s), -1);
+    mc_stats_t st;
+    assert_int_equal(mc_stats_init(&st, 0, NAN), 0);
+    const mc_run_info_t info = {"long.ini", 0, 1};
+    assert_int_equal(mc_stats_json_write(full, &st, &info, &g_spec.disp), -1);
+    mc_stats_free(&st);
+    (void)fclose(full);
+    /* a store that does not fit in memory */
+    assert_int_equal(mc_stats_init(&st, (size_t)-1 / sizeof(double) / 10 - 1, NAN), -1);
 }
 
 static void test_rewrite_errors(void **state)
@@ -597,7 +653,14 @@ static void test_samples_csv_rows(void **state)
 static int setup(void **state)
 {
     (void)gsl_set_error_handler_off();
-    return test_scratch_setup(state);
+    g_rng = dispersion_rng_alloc();
+    return g_rng == NULL ? -1 : test_scratch_setup(state);
+}
+
+static int teardown(void **state)
+{
+    gsl_rng_free(g_rng);
+    return test_scratch_teardown(state);
 }
 
 int main(void)
@@ -611,11 +674,12 @@ int main(void)
         cmocka_unit_test(test_sample_depends_on_seed_and_index),
         cmocka_unit_test(test_sample_applies_values_and_rechecks),
         cmocka_unit_test(test_sample_scenario_file),
+        cmocka_unit_test(test_long_name_and_full_disk),
         cmocka_unit_test(test_rewrite_errors),
         cmocka_unit_test(test_quantile_intervals),
         cmocka_unit_test(test_proportions),
         cmocka_unit_test(test_stats_and_outputs),
         cmocka_unit_test(test_samples_csv_rows),
     };
-    return cmocka_run_group_tests(tests, setup, test_scratch_teardown);
+    return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -23,6 +23,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -444,8 +445,12 @@ static void test_lock_and_stale_temporaries(void **state)
     out_dir_unlock(fd);
     assert_int_equal(test_write_file(out, ".samples.csv.tmpAbC123", "half", stale, sizeof stale),
                      0);
-    const char *quiet[] = {"--quiet", "-j", "2", NULL};
-    assert_int_equal(mc(g_spec, out, quiet, NULL, NULL), 0);
+    /* --quiet wins over --progress, whatever their order */
+    const char *quiet[] = {"--quiet", "--progress", "-j", "2", NULL};
+    char *progress = NULL;
+    assert_int_equal(mc(g_spec, out, quiet, NULL, &progress), 0);
+    assert_null(strstr(progress, "mc: "));
+    free(progress);
     assert_false(test_exists(stale));
     /* lock file, samples.csv, stats.json */
     assert_int_equal(test_count_entries(out), 3);
@@ -473,11 +478,11 @@ static void test_progress_and_summary(void **state)
     free(text);
 }
 
-static void test_sigint_leaves_no_outputs(void **state)
+/* A long mc in the background, stopped by sig once its temporaries exist. */
+static void stop_with(int sig, const char *name)
 {
-    (void)state;
     char out[TEST_PATH_MAX];
-    path_in(out, sizeof out, test_scratch_dir, "interrupted");
+    path_in(out, sizeof out, test_scratch_dir, name);
     pid_t pid = fork();
     assert_true(pid >= 0);
     if (pid == 0) {
@@ -488,22 +493,152 @@ static void test_sigint_leaves_no_outputs(void **state)
               out, "-j", "2", (char *)NULL);
         _exit(127);
     }
-    /* wait for the first batch's temporary, then interrupt */
+    /* the lock file and the two temporaries, then a little running */
     char csv[TEST_PATH_MAX];
     path_in(csv, sizeof csv, out, "samples.csv");
-    for (int tries = 0; tries < 4000 && test_count_entries(out) < 2; tries++) {
+    for (int tries = 0; tries < 4000 && test_count_entries(out) < 3; tries++) {
         struct timespec ms = {0, 1000000L};
         (void)nanosleep(&ms, NULL);
     }
     struct timespec settle = {0, 200000000L};
     (void)nanosleep(&settle, NULL);
-    assert_int_equal(kill(pid, SIGINT), 0);
+    assert_int_equal(kill(pid, sig), 0);
     int wstatus = 0;
     assert_int_equal(waitpid(pid, &wstatus, 0), pid);
     assert_true(WIFEXITED(wstatus));
-    assert_int_equal(WEXITSTATUS(wstatus), 130);
+    assert_int_equal(WEXITSTATUS(wstatus), 128 + sig);
     assert_false(test_exists(csv));
     assert_int_equal(test_count_entries(out), 1); /* the lock file only */
+}
+
+static void test_signals_leave_no_outputs(void **state)
+{
+    (void)state;
+    stop_with(SIGINT, "interrupted");
+    stop_with(SIGTERM, "terminated");
+}
+
+/* The CLI with one resource limited (RLIMIT_NOFILE, RLIMIT_AS); stdout to
+ * out_file or /dev/null. Returns the exit status, stderr in *err. */
+static int run_limited(const char *const *args, int resource, rlim_t limit, const char *out_file,
+                       char **err)
+{
+    char se[TEST_PATH_MAX];
+    path_in(se, sizeof se, test_scratch_dir, "limited_err.txt");
+    int o = open(out_file != NULL ? out_file : "/dev/null", O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    int e = open(se, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    assert_true(o >= 0 && e >= 0);
+    pid_t pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) {
+        struct rlimit lim = {limit, limit};
+        if (dup2(o, 1) < 0 || dup2(e, 2) < 0 || close(o) != 0 || close(e) != 0
+            || setrlimit(resource, &lim) != 0) {
+            _exit(126);
+        }
+        char *argv[32];
+        size_t n = 0;
+        argv[n++] = (char *)test_cli_binary();
+        for (size_t i = 0; args[i] != NULL && n < 31; i++) {
+            argv[n++] = (char *)args[i];
+        }
+        argv[n] = NULL;
+        execv(argv[0], argv);
+        _exit(127);
+    }
+    (void)close(o);
+    (void)close(e);
+    int wstatus = 0;
+    assert_int_equal(waitpid(pid, &wstatus, 0), pid);
+    assert_true(WIFEXITED(wstatus));
+    *err = test_read_file(se);
+    assert_non_null(*err);
+    return WEXITSTATUS(wstatus);
+}
+
+static void expect_limited(const char *const *args, int resource, rlim_t limit, int status,
+                           const char *want)
+{
+    char *err = NULL;
+    int rc = run_limited(args, resource, limit, NULL, &err);
+    if (rc != status || strstr(err, want) == NULL) {
+        fail_msg("limit %lu: status %d (want %d), stderr: %s (want '%s')", (unsigned long)limit,
+                 rc, status, err, want);
+    }
+    free(err);
+}
+
+static void test_resource_limits(void **state)
+{
+    (void)state;
+    char out[TEST_PATH_MAX];
+    path_in(out, sizeof out, test_scratch_dir, "limited");
+    const char *all[] = {"mc", g_spec, "--samples", "8", "--out", out, NULL};
+    /* 0-2 and the lock (3): no descriptor left to look for temporaries */
+    expect_limited(all, RLIMIT_NOFILE, 4, 3, "limited: cannot open: Too many open files");
+    /* samples.csv's temporary (4) but not stats.json's */
+    expect_limited(all, RLIMIT_NOFILE, 5, 3, "stats.json: cannot create: Too many open files");
+    /* both temporaries but no pipe to a worker */
+    expect_limited(all, RLIMIT_NOFILE, 6, 1, "cannot start a worker");
+    assert_int_equal(test_count_entries(out), 1); /* nothing left but the lock */
+    /* --sample: the spec cannot be read again for the sample's file */
+    const char *one[] = {"mc", g_spec, "--sample", "1", "--out", out, NULL};
+    expect_limited(one, RLIMIT_NOFILE, 5, 3, "tiny.ini: cannot open: Too many open files");
+    /* the metrics of 10^8 samples do not fit in 256 MB */
+    const char *huge[] = {"mc", g_spec, "--samples", "100000000", "--out", out, NULL};
+    expect_limited(huge, RLIMIT_AS, 256UL << 20, 1,
+                   "out of memory for the metrics of 100000000 samples (80 bytes each)");
+}
+
+static void test_full_stdout_and_files_in_the_way(void **state)
+{
+    (void)state;
+    char out[TEST_PATH_MAX];
+    path_in(out, sizeof out, test_scratch_dir, "full");
+    const char *all[] = {"mc", g_spec, "--samples", "8", "--out", out, NULL};
+    char *err = NULL;
+    assert_int_equal(test_run_cli(all, "/dev/full", &err), 3);
+    assert_non_null(strstr(err, "stdout: write error"));
+    free(err);
+    const char *one[] = {"mc", g_spec, "--sample", "1", "--samples", "8", "--out", out, NULL};
+    err = NULL;
+    assert_int_equal(test_run_cli(one, "/dev/full", &err), 3);
+    assert_non_null(strstr(err, "stdout: write error"));
+    free(err);
+    /* a directory where the sample's summary.json or scenario.ini goes */
+    char sample[TEST_PATH_MAX];
+    char in_way[TEST_PATH_MAX];
+    path_in(sample, sizeof sample, out, "sample_1");
+    path_in(in_way, sizeof in_way, sample, "summary.json");
+    test_remove_tree(in_way); /* the file the run above wrote */
+    assert_int_equal(mkdir(in_way, 0777), 0);
+    expect_cli(one, 3, "summary.json: cannot replace: is a directory");
+    path_in(in_way, sizeof in_way, sample, "scenario.ini");
+    test_remove_tree(in_way);
+    assert_int_equal(mkdir(in_way, 0777), 0);
+    expect_cli(one, 3, "scenario.ini: cannot replace: is a directory");
+}
+
+static void test_too_long_sample_path_exits_3(void **state)
+{
+    (void)state;
+    /* DIR/.skidproof.lock fits in 4095 characters, DIR/sample_5/scenario.ini not */
+    char out[TEST_PATH_MAX];
+    int n = snprintf(out, sizeof out, "%s", test_scratch_dir);
+    assert_true(n > 0 && n < 4075 - 201);
+    while (strlen(out) < 4075 - 201) {
+        size_t len = strlen(out);
+        (void)snprintf(out + len, sizeof out - len, "/%.200s",
+                       "dddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddd"
+                       "dddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddd"
+                       "dddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddddd");
+    }
+    size_t len = strlen(out);
+    out[len] = '/';
+    memset(out + len + 1, 'e', 4075 - len - 1);
+    out[4075] = '\0';
+    const char *one[] = {"mc", g_spec, "--sample", "5", "--out", out, NULL};
+    expect_cli(one, 3, "/sample_5/scenario.ini: path too long");
 }
 
 static void test_output_errors(void **state)
@@ -556,6 +691,11 @@ static void test_bad_options(void **state)
         {"mc", g_spec, "--out", "x", "--samples", "8", "-j", "0"},
         {"mc", g_spec, "--out", "x", "--samples", "8", "--sample=", NULL},
         {"mc", "no/such.ini", "--out", "x", "--samples", "8", NULL},
+        {"mc", g_spec, "--out", "x", "--samplesX", "8", NULL},
+        {"mc", g_spec, "--out", "x", "--samples", "abc", NULL},
+        {"mc", g_spec, "--out", "x", "--samples", NULL},
+        {"mc", g_spec, "--out", "x", "--samples", "8", "--seed", NULL},
+        {"mc", g_spec, "--out", "x", "--samples", "8", "--runway-m", "abc"},
     };
     const char *want[] = {
         "missing SPEC.ini", "--out DIR is required", "--samples N is required",
@@ -564,12 +704,16 @@ static void test_bad_options(void **state)
         "--sample 8: not below --samples", "--runway-m: value '0'", "--runway-m needs a value",
         "unexpected argument '--frobnicate'", "unexpected argument", "-j: value '0'",
         "--sample needs a value", "no/such.ini: cannot open",
+        "unexpected argument '--samplesX'", "--samples: value 'abc': not a whole number",
+        "--samples needs a value", "--seed needs a value", "--runway-m: value 'abc'",
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         expect_cli(cases[i], 2, want[i]);
     }
     const char *help[] = {"mc", "--help", NULL};
     expect_cli(help, 0, NULL);
+    const char *h[] = {"mc", g_spec, "-h", NULL};
+    expect_cli(h, 0, NULL);
 }
 
 static int setup(void **state)
@@ -592,7 +736,10 @@ int main(void)
         cmocka_unit_test(test_failed_samples_are_rows),
         cmocka_unit_test(test_lock_and_stale_temporaries),
         cmocka_unit_test(test_progress_and_summary),
-        cmocka_unit_test(test_sigint_leaves_no_outputs),
+        cmocka_unit_test(test_signals_leave_no_outputs),
+        cmocka_unit_test(test_resource_limits),
+        cmocka_unit_test(test_full_stdout_and_files_in_the_way),
+        cmocka_unit_test(test_too_long_sample_path_exits_3),
         cmocka_unit_test(test_output_errors),
         cmocka_unit_test(test_bad_options),
     };
