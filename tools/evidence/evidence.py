@@ -52,6 +52,7 @@ def configuration(root, cflags):
         ("gappa", sh(["gappa", "--version"])),
         ("cmocka", sh(["dpkg-query", "-W", "-f=${Version}", "libcmocka-dev"])),
         ("libinih", sh(["dpkg-query", "-W", "-f=${Version}", "libinih-dev"])),
+        ("GSL", sh(["dpkg-query", "-W", "-f=${Version}", "libgsl-dev"])),
         ("lcov", sh(["lcov", "--version"])),
         ("gcovr", sh(["gcovr", "--version"])),
         ("gnuplot", sh(["gnuplot", "--version"])),
