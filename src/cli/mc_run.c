@@ -6,8 +6,9 @@
  * batch's results are then written to samples.csv and added to the
  * statistics in index order, so both are the same for any -j, and memory
  * holds one batch of summaries plus the stored metrics (mc_stats.h), never
- * a trace. A batch ends when its slowest sample does: with 256 samples per
- * batch the idle tail is well under 1 % on two cores. */
+ * a trace. A batch ends when its slowest sample does: about half a
+ * sample's time idle per core and batch, some 0.4 % of a 256-sample batch
+ * on two cores. */
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
@@ -167,6 +168,10 @@ static int write_outputs(mc_ctx_t *c, out_set_t *set, FILE *csv, FILE *json, mc_
         out_set_abort(set);
         (void)fprintf(stderr, "skidproof: mc: the samples could not be run\n");
         return CLI_EXIT_SIM;
+    }
+    if (c->messages > MC_MESSAGES_MAX) {
+        (void)fprintf(stderr, "skidproof: %zu more failed samples not shown (%s, status)\n",
+                      c->messages - MC_MESSAGES_MAX, MC_SAMPLES_CSV);
     }
     const mc_run_info_t info = {c->opt->spec_path, c->opt->samples, c->opt->seed};
     /* a failed write leaves the stream's error flag set: the commit

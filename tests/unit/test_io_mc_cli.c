@@ -385,6 +385,7 @@ static void test_failed_samples_are_rows(void **state)
     assert_non_null(strstr(err, "drawn values refused"));
     assert_non_null(strstr(err, "[runway] patch_mu_max: must be below mu_max"));
     assert_non_null(strstr(err, "simulation failed"));
+    assert_non_null(strstr(err, "more failed samples not shown (samples.csv, status)"));
     free(err);
     char *csv = read_in(out, "samples.csv");
     char *header = line_of(csv, 0);
