@@ -209,8 +209,9 @@ static void test_truncated_normal_column_stays_inside(void **state)
         char buf[64];
         field_of(row, mass, buf, sizeof buf);
         double v = strtod(buf, NULL);
-        if (!(v >= 60000.0 && v <= 66000.0)) {
-            fail_msg("sample %zu: mass %s outside [60000, 66000]", k, buf);
+        if (!(v > 60000.0 && v < 66000.0)) {
+            /* on a bound: a normal clamped to the window, not truncated */
+            fail_msg("sample %zu: mass %s outside (60000, 66000)", k, buf);
         }
         field_of(row, seed, buf, sizeof buf);
         assert_null(strchr(buf, '.')); /* an integer key: a whole number */
