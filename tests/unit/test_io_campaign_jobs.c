@@ -225,6 +225,53 @@ static void test_failed_run_same_status_in_parallel(void **state)
     free(m);
 }
 
+/* Fields of one CSV line, quotes honoured (RFC 4180). */
+static int csv_fields(const char *line)
+{
+    int n = 1;
+    int quoted = 0;
+    for (const char *c = line; *c != '\0' && *c != '\n'; c++) {
+        if (*c == '"') {
+            quoted = !quoted;
+        } else if (*c == ',' && !quoted) {
+            n++;
+        }
+    }
+    return n;
+}
+
+/* A run that violates two monitors: its status lists both, quoted, so that
+ * campaign.csv keeps one field per column (the valve stuck open from 0.5 s
+ * on wet violates SYS-05 and SYS-06, spec/fmea.md FM-25). */
+static void test_status_with_two_violations_is_one_csv_field(void **state)
+{
+    (void)state;
+    char *base = test_read_file("scenarios/wet_on.ini");
+    assert_non_null(base);
+    char text[8192];
+    int len = snprintf(text, sizeof text, "%s\n[faults]\nvalve_open_time_s = 0.5\n", base);
+    free(base);
+    assert_true(len > 0 && (size_t)len < sizeof text);
+    char scen[TEST_PATH_MAX];
+    assert_int_equal(test_write_file(test_scratch_dir, "valve_open_on.ini", text, scen, sizeof scen), 0);
+    char out[TEST_PATH_MAX];
+    char table[TEST_PATH_MAX];
+    join(out, sizeof out, test_scratch_dir, "twoviol");
+    join(table, sizeof table, test_scratch_dir, "twoviol.txt");
+    const char *args[] = {"campaign", scen, "--out", out, NULL};
+    (void)test_run_cli(args, table, NULL);
+    char p[TEST_PATH_MAX];
+    join(p, sizeof p, out, "campaign.csv");
+    char *csv = test_read_file(p);
+    assert_non_null(csv);
+    const char *row = strchr(csv, '\n');
+    assert_non_null(row);
+    row++;
+    assert_non_null(strstr(row, ",\"SYS-05,SYS-06\","));
+    assert_int_equal(csv_fields(row), csv_fields(csv));
+    free(csv);
+}
+
 static void test_locked_directory_exits_3(void **state)
 {
     (void)state;
@@ -831,6 +878,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_parallel_equals_serial_byte_for_byte),
         cmocka_unit_test(test_failed_run_same_status_in_parallel),
+        cmocka_unit_test(test_status_with_two_violations_is_one_csv_field),
         cmocka_unit_test(test_locked_directory_exits_3),
         cmocka_unit_test(test_stale_temporaries_are_removed),
         cmocka_unit_test(test_resume_skips_complete_runs),
