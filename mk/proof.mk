@@ -64,12 +64,14 @@ PROOF_controller_FLAGS := -cpp-extra-args="-Isrc/controller -Ispec"
 # a global that the selection keeps or drops). With the monitors in "init"
 # as well, that lane took 379 s.
 # Order = start order under make -j2, after the plant modules' parts: the
-# longest part (state) first, rest on the lane that frees first (after
-# stages), init after state. Measured in a fresh clone (make -j2
-# proof-replay, every module): the controller's parts end 400 s after the
-# start in this order, 505 s with init before rest (the second lane then
-# waited 139 s for rest).
-PROOF_controller_PARTS := state stages rest init lemmas
+# longest part (state) first; the other lane takes stages, init and rest.
+# Measured in a fresh clone (make check, make -j2 proof-replay): with the
+# SR-14 rolled-nose rule state alone took 451 s of a 546 s replay, and with
+# init after state (the order "state stages rest init") that lane ended 46 s
+# after the other; init before rest puts the two lanes within about 20 s.
+# (Before that rule, state took 200 s and init after state was the better
+# order: 400 s against 505 s.)
+PROOF_controller_PARTS := state stages init rest lemmas
 PROOF_controller_NOLET := decide_command decide_mode validate_inputs decide_recovery
 PROOF_controller_STATE := store_state abs_step measure_speeds nose_monitor
 PROOF_controller_INIT  := abs_init check_params derive_constants reset_dynamic \
