@@ -226,7 +226,7 @@ static int csv_row(FILE *fp, const campaign_entry_t *e)
     rc |= csv_text(fp, e->file.group);
     char viol[96];
     rc |= fprintf(fp, ",%s,", summary_abs_unit_name(e->file.sc.abs_unit)) < 0;
-    /* quoted when it lists more than one violation ("SR-05,SYS-02") */
+    /* quoted when it lists more than one violated requirement (a comma between) */
     rc |= csv_text(fp, ok ? run_status(s, viol, sizeof viol) : status_text(e->result.status));
     rc |= fprintf(fp, ",%d", ok ? s->stopped : 0) < 0;
     rc |= csv_num(fp, e->file.sc.plant.friction.mu_max_peak);
