@@ -3,12 +3,17 @@
 
 #include <dirent.h>
 #include <fcntl.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <cmocka.h>
 
 void test_make_scratch_dir(char *buf, size_t len)
 {
@@ -207,4 +212,21 @@ int test_scratch_teardown(void **state)
     (void)state;
     test_remove_tree(test_scratch_dir);
     return 0;
+}
+
+void test_join_path(char *buf, size_t len, const char *dir, const char *name)
+{
+    int n = snprintf(buf, len, "%s/%s", dir, name);
+    assert_true(n > 0 && (size_t)n < len);
+}
+
+void test_expect_cli(const char *const *args, int status, const char *want)
+{
+    char *err = NULL;
+    int rc = test_run_cli(args, NULL, &err);
+    if (rc != status || (want != NULL && (err == NULL || strstr(err, want) == NULL))) {
+        fail_msg("status %d (want %d), stderr: %s (want '%s')", rc, status,
+                 err != NULL ? err : "(none)", want != NULL ? want : "");
+    }
+    free(err);
 }

@@ -45,4 +45,12 @@ int test_run_cli(const char *const *args, const char *out_path, char **err_text)
 /* Path of that binary (for tests that start it themselves). */
 const char *test_cli_binary(void);
 
+/* buf = dir "/" name; fails the test if it does not fit. */
+void test_join_path(char *buf, size_t len, const char *dir, const char *name);
+
+/* Runs the CLI with args (as test_run_cli, stdout discarded) and fails the
+ * test unless it exits with status and, when want is not NULL, its stderr
+ * contains want. */
+void test_expect_cli(const char *const *args, int status, const char *want);
+
 #endif /* SKIDPROOF_TEST_FILES_H */

@@ -24,12 +24,6 @@
 #include "summary_read.h"
 #include "test_files.h"
 
-static void join(char *buf, size_t len, const char *a, const char *b)
-{
-    int n = snprintf(buf, len, "%s/%s", a, b);
-    assert_true(n > 0 && (size_t)n < len);
-}
-
 static void hex_of(const char *text, size_t len, char hex[SHA256_HEX_LEN])
 {
     sha256_hex_of(text, len, hex);
@@ -86,9 +80,9 @@ static void test_manifest_round_trip(void **state)
     char dir[TEST_PATH_MAX];
     char path[TEST_PATH_MAX];
     char err[512];
-    join(dir, sizeof dir, test_scratch_dir, "manifest_rt");
+    test_join_path(dir, sizeof dir, test_scratch_dir, "manifest_rt");
     assert_int_equal(mkdir(dir, 0777), 0);
-    join(path, sizeof path, dir, MANIFEST_NAME);
+    test_join_path(path, sizeof path, dir, MANIFEST_NAME);
     assert_int_equal(manifest_read(path, &back, err, sizeof err), 1); /* none yet */
     const char *names[3] = {"dry_on", "odd\tname\\with\nescapes\r", "wet_off"};
     const manifest_status_t st[3] = {MANIFEST_OK, MANIFEST_FAILED, MANIFEST_INTERRUPTED};
@@ -200,7 +194,7 @@ static void test_manifest_bad_input_names_line_and_column(void **state)
     assert_int_equal(manifest_read(test_scratch_dir, &m, err, sizeof err), -1); /* a directory */
     assert_non_null(strstr(err, test_scratch_dir));
     char under_file[TEST_PATH_MAX];
-    join(under_file, sizeof under_file, test_scratch_dir, "m15.tsv/x");
+    test_join_path(under_file, sizeof under_file, test_scratch_dir, "m15.tsv/x");
     assert_int_equal(manifest_read(under_file, &m, err, sizeof err), -1);
     assert_non_null(strstr(err, "cannot open: Not a directory"));
     assert_int_equal(manifest_read(path, &m, err, sizeof err), 0);
@@ -224,7 +218,7 @@ static void test_manifest_write_error_is_reported(void **state)
     assert_int_equal(rc, -1);
     assert_non_null(strstr(err, "manifest.tsv: write error"));
     char missing[TEST_PATH_MAX];
-    join(missing, sizeof missing, test_scratch_dir, "no/such/dir");
+    test_join_path(missing, sizeof missing, test_scratch_dir, "no/such/dir");
     assert_int_equal(manifest_write(missing, &m, err, sizeof err), -1);
     assert_non_null(strstr(err, "cannot create"));
 }
@@ -254,7 +248,7 @@ static void test_summary_reads_back_exactly(void **state)
     s.touchdown_sink_rate_mps = 1.0423944815931538;
     s.violations = 0x5u;
     char path[TEST_PATH_MAX];
-    join(path, sizeof path, test_scratch_dir, "summary_rt.json");
+    test_join_path(path, sizeof path, test_scratch_dir, "summary_rt.json");
     FILE *fp = fopen(path, "w");
     assert_non_null(fp);
     assert_int_equal(summary_json_write(fp, &f, "x/rt_on.ini", &s), 0);
@@ -363,9 +357,9 @@ static void test_sweep_removes_only_temporaries(void **state)
     char dir[TEST_PATH_MAX];
     char sub[TEST_PATH_MAX];
     char err[512];
-    join(dir, sizeof dir, test_scratch_dir, "sweep");
+    test_join_path(dir, sizeof dir, test_scratch_dir, "sweep");
     assert_int_equal(mkdir(dir, 0777), 0);
-    join(sub, sizeof sub, dir, ".dir.tmpAAAAAA"); /* a directory: kept */
+    test_join_path(sub, sizeof sub, dir, ".dir.tmpAAAAAA"); /* a directory: kept */
     assert_int_equal(mkdir(sub, 0777), 0);
     assert_int_equal(test_write_file(dir, ".trace.csv.tmpAbC123", "x", NULL, 0), 0);
     assert_int_equal(test_write_file(dir, ".summary.json.tmpXyZ789", "x", NULL, 0), 0);
@@ -376,10 +370,10 @@ static void test_sweep_removes_only_temporaries(void **state)
     assert_int_equal(removed, 2);
     assert_int_equal(left, 2);
     assert_int_equal(test_count_entries(dir), 2);
-    join(sub, sizeof sub, dir, "trace.csv"); /* a file: nothing to sweep */
+    test_join_path(sub, sizeof sub, dir, "trace.csv"); /* a file: nothing to sweep */
     assert_int_equal(out_sweep_temporaries(sub, &removed, &left, err, sizeof err), 0);
     assert_int_equal(removed, 2);
-    join(sub, sizeof sub, dir, "missing");
+    test_join_path(sub, sizeof sub, dir, "missing");
     assert_int_equal(out_sweep_temporaries(sub, &removed, &left, err, sizeof err), 0);
     assert_int_equal(removed, 2);
     assert_int_equal(left, 0);
@@ -390,7 +384,7 @@ static void test_lock_is_exclusive(void **state)
     (void)state;
     char dir[TEST_PATH_MAX];
     char err[512];
-    join(dir, sizeof dir, test_scratch_dir, "locked");
+    test_join_path(dir, sizeof dir, test_scratch_dir, "locked");
     assert_int_equal(mkdir(dir, 0777), 0);
     int fd = -1;
     int fd2 = -1;
@@ -403,7 +397,7 @@ static void test_lock_is_exclusive(void **state)
     assert_int_equal(out_dir_lock(dir, &fd2, err, sizeof err), 0);
     out_dir_unlock(fd2);
     char missing[TEST_PATH_MAX];
-    join(missing, sizeof missing, dir, "none");
+    test_join_path(missing, sizeof missing, dir, "none");
     assert_int_equal(out_dir_lock(missing, &fd, err, sizeof err), -1);
     assert_non_null(strstr(err, "cannot create lock file"));
 }

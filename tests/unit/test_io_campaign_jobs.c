@@ -47,12 +47,6 @@ static const char *const g_scen[] = {"scenarios/dry_off.ini", "scenarios/dry_on.
                                      "scenarios/wet_off.ini", "scenarios/wet_on.ini"};
 #define N_SCEN 4
 
-static void join(char *buf, size_t len, const char *a, const char *b)
-{
-    int n = snprintf(buf, len, "%s/%s", a, b);
-    assert_true(n > 0 && (size_t)n < len);
-}
-
 /* campaign <scenarios> --out out [extra...]; stdout to table. */
 static int campaign(const char *out, const char *table, const char *const *extra, char **err)
 {
@@ -96,8 +90,8 @@ static void assert_same_tree(const char *a, const char *b)
         }
         char pa[TEST_PATH_MAX];
         char pb[TEST_PATH_MAX];
-        join(pa, sizeof pa, a, e->d_name);
-        join(pb, sizeof pb, b, e->d_name);
+        test_join_path(pa, sizeof pa, a, e->d_name);
+        test_join_path(pb, sizeof pb, b, e->d_name);
         struct stat st;
         assert_int_equal(stat(pa, &st), 0);
         if (S_ISDIR(st.st_mode)) {
@@ -125,7 +119,7 @@ static int count_temporaries(const char *dir)
             continue;
         }
         count += out_is_temporary(e->d_name);
-        join(p, sizeof p, dir, e->d_name);
+        test_join_path(p, sizeof p, dir, e->d_name);
         if (stat(p, &st) == 0 && S_ISDIR(st.st_mode)) {
             count += count_temporaries(p);
         }
@@ -137,7 +131,7 @@ static int count_temporaries(const char *dir)
 static ino_t inode_of(const char *dir, const char *rel)
 {
     char p[TEST_PATH_MAX];
-    join(p, sizeof p, dir, rel);
+    test_join_path(p, sizeof p, dir, rel);
     struct stat st;
     return stat(p, &st) == 0 ? st.st_ino : 0;
 }
@@ -160,8 +154,8 @@ static int setup(void **state)
     if (test_scratch_setup(state) != 0) {
         return -1;
     }
-    join(g_ref, sizeof g_ref, test_scratch_dir, "ref");
-    join(g_ref_table, sizeof g_ref_table, test_scratch_dir, "ref.txt");
+    test_join_path(g_ref, sizeof g_ref, test_scratch_dir, "ref");
+    test_join_path(g_ref_table, sizeof g_ref_table, test_scratch_dir, "ref.txt");
     const char *j1[] = {"-j", "1", NULL};
     return campaign(g_ref, g_ref_table, j1, NULL) == 0 ? 0 : -1;
 }
@@ -175,9 +169,9 @@ static void test_parallel_equals_serial_byte_for_byte(void **state)
         char table[TEST_PATH_MAX];
         char name[32];
         (void)snprintf(name, sizeof name, "par%s", workers[k]);
-        join(out, sizeof out, test_scratch_dir, name);
+        test_join_path(out, sizeof out, test_scratch_dir, name);
         (void)snprintf(name, sizeof name, "par%s.txt", workers[k]);
-        join(table, sizeof table, test_scratch_dir, name);
+        test_join_path(table, sizeof table, test_scratch_dir, name);
         const char *extra[] = {"-j", workers[k], NULL};
         assert_int_equal(campaign(out, table, extra, NULL), 0);
         assert_same_file(table, g_ref_table);
@@ -185,7 +179,7 @@ static void test_parallel_equals_serial_byte_for_byte(void **state)
     }
     /* The reference has what the layout promises. */
     char p[TEST_PATH_MAX];
-    join(p, sizeof p, g_ref, "manifest.tsv");
+    test_join_path(p, sizeof p, g_ref, "manifest.tsv");
     char *m = test_read_file(p);
     assert_non_null(m);
     assert_int_equal(count_rows(m, "\tok\ttrace.csv,summary.json\n"), N_SCEN);
@@ -206,10 +200,10 @@ static void test_failed_run_same_status_in_parallel(void **state)
     char out2[TEST_PATH_MAX];
     char t1[TEST_PATH_MAX];
     char t2[TEST_PATH_MAX];
-    join(out1, sizeof out1, test_scratch_dir, "fail1");
-    join(out2, sizeof out2, test_scratch_dir, "fail2");
-    join(t1, sizeof t1, test_scratch_dir, "fail1.txt");
-    join(t2, sizeof t2, test_scratch_dir, "fail2.txt");
+    test_join_path(out1, sizeof out1, test_scratch_dir, "fail1");
+    test_join_path(out2, sizeof out2, test_scratch_dir, "fail2");
+    test_join_path(t1, sizeof t1, test_scratch_dir, "fail1.txt");
+    test_join_path(t2, sizeof t2, test_scratch_dir, "fail2.txt");
     const char *a1[] = {"campaign", bad, "scenarios/dry_on.ini", "-j", "1", "--out", out1, NULL};
     const char *a2[] = {"campaign", bad, "scenarios/dry_on.ini", "-j2", "--out", out2, NULL};
     assert_int_equal(test_run_cli(a1, t1, NULL), 1);
@@ -217,7 +211,7 @@ static void test_failed_run_same_status_in_parallel(void **state)
     assert_same_file(t1, t2);
     assert_same_tree(out1, out2);
     char p[TEST_PATH_MAX];
-    join(p, sizeof p, out2, "manifest.tsv");
+    test_join_path(p, sizeof p, out2, "manifest.tsv");
     char *m = test_read_file(p);
     assert_non_null(m);
     assert_non_null(strstr(m, "\nbottom_off\t"));
@@ -256,12 +250,12 @@ static void test_status_with_two_violations_is_one_csv_field(void **state)
     assert_int_equal(test_write_file(test_scratch_dir, "valve_open_on.ini", text, scen, sizeof scen), 0);
     char out[TEST_PATH_MAX];
     char table[TEST_PATH_MAX];
-    join(out, sizeof out, test_scratch_dir, "twoviol");
-    join(table, sizeof table, test_scratch_dir, "twoviol.txt");
+    test_join_path(out, sizeof out, test_scratch_dir, "twoviol");
+    test_join_path(table, sizeof table, test_scratch_dir, "twoviol.txt");
     const char *args[] = {"campaign", scen, "--out", out, NULL};
     (void)test_run_cli(args, table, NULL);
     char p[TEST_PATH_MAX];
-    join(p, sizeof p, out, "campaign.csv");
+    test_join_path(p, sizeof p, out, "campaign.csv");
     char *csv = test_read_file(p);
     assert_non_null(csv);
     const char *row = strchr(csv, '\n');
@@ -277,7 +271,7 @@ static void test_locked_directory_exits_3(void **state)
     (void)state;
     char out[TEST_PATH_MAX];
     char err_buf[512];
-    join(out, sizeof out, test_scratch_dir, "locked");
+    test_join_path(out, sizeof out, test_scratch_dir, "locked");
     assert_int_equal(mkdir(out, 0777), 0);
     int fd = -1;
     assert_int_equal(out_dir_lock(out, &fd, err_buf, sizeof err_buf), 0);
@@ -297,8 +291,8 @@ static void test_stale_temporaries_are_removed(void **state)
     (void)state;
     char out[TEST_PATH_MAX];
     char sub[TEST_PATH_MAX];
-    join(out, sizeof out, test_scratch_dir, "stale");
-    join(sub, sizeof sub, out, "dry_on");
+    test_join_path(out, sizeof out, test_scratch_dir, "stale");
+    test_join_path(sub, sizeof sub, out, "dry_on");
     assert_int_equal(mkdir(out, 0777), 0);
     assert_int_equal(mkdir(sub, 0777), 0);
     assert_int_equal(test_write_file(sub, ".trace.csv.tmpAbC123", "half a trace", NULL, 0), 0);
@@ -312,11 +306,11 @@ static void test_stale_temporaries_are_removed(void **state)
     free(err);
     assert_int_equal(count_temporaries(out), 0);
     char p[TEST_PATH_MAX];
-    join(p, sizeof p, out, "notes.txt");
+    test_join_path(p, sizeof p, out, "notes.txt");
     assert_true(test_exists(p));
-    join(p, sizeof p, out, "campaign.csv");
+    test_join_path(p, sizeof p, out, "campaign.csv");
     char ref_csv[TEST_PATH_MAX];
-    join(ref_csv, sizeof ref_csv, g_ref, "campaign.csv");
+    test_join_path(ref_csv, sizeof ref_csv, g_ref, "campaign.csv");
     assert_same_file(p, ref_csv);
 }
 
@@ -325,8 +319,8 @@ static void test_resume_skips_complete_runs(void **state)
     (void)state;
     char out[TEST_PATH_MAX];
     char table[TEST_PATH_MAX];
-    join(out, sizeof out, test_scratch_dir, "resume");
-    join(table, sizeof table, test_scratch_dir, "resume.txt");
+    test_join_path(out, sizeof out, test_scratch_dir, "resume");
+    test_join_path(table, sizeof table, test_scratch_dir, "resume.txt");
     assert_int_equal(campaign(out, NULL, NULL, NULL), 0);
     ino_t before[N_SCEN];
     const char *traces[N_SCEN] = {"dry_off/trace.csv", "dry_on/trace.csv", "wet_off/trace.csv",
@@ -346,7 +340,7 @@ static void test_resume_skips_complete_runs(void **state)
 
     /* A lost output and a campaign without --resume rerun. */
     char p[TEST_PATH_MAX];
-    join(p, sizeof p, out, "wet_on/trace.csv");
+    test_join_path(p, sizeof p, out, "wet_on/trace.csv");
     assert_int_equal(unlink(p), 0);
     const char *resume_progress[] = {"--resume", "--progress", NULL};
     char *err = NULL;
@@ -366,8 +360,8 @@ static void test_resume_reruns_a_changed_scenario(void **state)
     (void)state;
     char sdir[TEST_PATH_MAX];
     char out[TEST_PATH_MAX];
-    join(sdir, sizeof sdir, test_scratch_dir, "changing");
-    join(out, sizeof out, test_scratch_dir, "changing_out");
+    test_join_path(sdir, sizeof sdir, test_scratch_dir, "changing");
+    test_join_path(out, sizeof out, test_scratch_dir, "changing_out");
     assert_int_equal(mkdir(sdir, 0777), 0);
     const char *ini = "[scenario]\nabs_unit = off\n[runway]\nmu_max = 0.6\n";
     assert_int_equal(test_write_file(sdir, "a_off.ini", ini, NULL, 0), 0);
@@ -415,10 +409,10 @@ static void test_sigint_leaves_only_complete_runs(void **state)
     char so[TEST_PATH_MAX];
     char se[TEST_PATH_MAX];
     char mpath[TEST_PATH_MAX];
-    join(out, sizeof out, test_scratch_dir, "interrupted");
-    join(so, sizeof so, test_scratch_dir, "int_out.txt");
-    join(se, sizeof se, test_scratch_dir, "int_err.txt");
-    join(mpath, sizeof mpath, out, "manifest.tsv");
+    test_join_path(out, sizeof out, test_scratch_dir, "interrupted");
+    test_join_path(so, sizeof so, test_scratch_dir, "int_out.txt");
+    test_join_path(se, sizeof se, test_scratch_dir, "int_err.txt");
+    test_join_path(mpath, sizeof mpath, out, "manifest.tsv");
     /* The short dry run first, then the long snowy ones: most are still
      * to come when the first one completes. */
     const char *args[] = {"campaign", "scenarios/dry_on.ini", "scenarios/snow_off.ini",
@@ -430,7 +424,7 @@ static void test_sigint_leaves_only_complete_runs(void **state)
     /* -j 1 runs them in order: once snow_off's trace temporary exists,
      * dry_on is complete and snow_off is half-way (about 50 ms a run). */
     char running[TEST_PATH_MAX];
-    join(running, sizeof running, out, "snow_off");
+    test_join_path(running, sizeof running, out, "snow_off");
     for (int tries = 0; tries < 20000 && count_temporaries(running) == 0; tries++) { /* 20 s */
         struct timespec ms = {0, 1000000L};
         (void)nanosleep(&ms, NULL);
@@ -461,7 +455,7 @@ static void test_sigint_leaves_only_complete_runs(void **state)
     /* Folders are the complete runs; no campaign.csv; manifest, lock. */
     assert_int_equal(test_count_entries(out), ok_rows + 2);
     char p[TEST_PATH_MAX];
-    join(p, sizeof p, out, "campaign.csv");
+    test_join_path(p, sizeof p, out, "campaign.csv");
     assert_false(test_exists(p));
     char *table = test_read_file(so);
     assert_non_null(table);
@@ -471,8 +465,8 @@ static void test_sigint_leaves_only_complete_runs(void **state)
     /* --resume finishes it; the result is that of an uninterrupted run. */
     char ref[TEST_PATH_MAX];
     char ref_table[TEST_PATH_MAX];
-    join(ref, sizeof ref, test_scratch_dir, "uninterrupted");
-    join(ref_table, sizeof ref_table, test_scratch_dir, "unint.txt");
+    test_join_path(ref, sizeof ref, test_scratch_dir, "uninterrupted");
+    test_join_path(ref_table, sizeof ref_table, test_scratch_dir, "unint.txt");
     const char *resume[] = {"campaign", "scenarios/dry_on.ini", "scenarios/snow_off.ini",
                             "scenarios/snow_on.ini", "scenarios/snow_ideal.ini",
                             "scenarios/wetspeed_off.ini", "scenarios/wetspeed_on.ini",
@@ -487,30 +481,19 @@ static void test_sigint_leaves_only_complete_runs(void **state)
     assert_same_tree(out, ref);
 }
 
-static void expect_cli(const char *const *args, int status, const char *want)
-{
-    char *err = NULL;
-    int rc = test_run_cli(args, NULL, &err);
-    if (rc != status || (want != NULL && (err == NULL || strstr(err, want) == NULL))) {
-        fail_msg("status %d (want %d), stderr: %s (want '%s')", rc, status,
-                 err != NULL ? err : "(none)", want != NULL ? want : "");
-    }
-    free(err);
-}
-
 static void test_options_and_progress(void **state)
 {
     (void)state;
     const char *j0[] = {"campaign", "-j", "0", "scenarios/dry_on.ini", NULL};
-    expect_cli(j0, 2, "-j: value '0': not a whole number in [1, 256]");
+    test_expect_cli(j0, 2, "-j: value '0': not a whole number in [1, 256]");
     const char *jx[] = {"campaign", "--jobs=2x", "scenarios/dry_on.ini", NULL};
-    expect_cli(jx, 2, "-j: value '2x'");
+    test_expect_cli(jx, 2, "-j: value '2x'");
     const char *jend[] = {"campaign", "scenarios/dry_on.ini", "-j", NULL};
-    expect_cli(jend, 2, "-j needs a number of jobs");
+    test_expect_cli(jend, 2, "-j needs a number of jobs");
     const char *j257[] = {"campaign", "-j257", "scenarios/dry_on.ini", NULL};
-    expect_cli(j257, 2, "-j: value '257'");
+    test_expect_cli(j257, 2, "-j: value '257'");
     const char *resume[] = {"campaign", "--resume", "scenarios/dry_on.ini", NULL};
-    expect_cli(resume, 2, "--resume needs --out DIR");
+    test_expect_cli(resume, 2, "--resume needs --out DIR");
 
     /* stderr is not a terminal here: no progress unless forced. */
     char *err = NULL;
@@ -544,7 +527,7 @@ static void test_resume_with_malformed_manifest_exits_2(void **state)
 {
     (void)state;
     char out[TEST_PATH_MAX];
-    join(out, sizeof out, test_scratch_dir, "badmanifest");
+    test_join_path(out, sizeof out, test_scratch_dir, "badmanifest");
     assert_int_equal(mkdir(out, 0777), 0);
     assert_int_equal(test_write_file(out, "manifest.tsv",
                                      "# skidproof campaign manifest 1\n"
@@ -554,7 +537,7 @@ static void test_resume_with_malformed_manifest_exits_2(void **state)
     char want[TEST_PATH_MAX + 64];
     (void)snprintf(want, sizeof want, "%s/manifest.tsv:3: input_sha256: not 64", out);
     const char *args[] = {"campaign", "scenarios/dry_on.ini", "--out", out, "--resume", NULL};
-    expect_cli(args, 2, want);
+    test_expect_cli(args, 2, want);
 }
 
 
@@ -599,10 +582,10 @@ static void test_dead_worker_costs_only_its_run(void **state)
     char so[TEST_PATH_MAX];
     char se[TEST_PATH_MAX];
     char running[TEST_PATH_MAX];
-    join(out, sizeof out, test_scratch_dir, "crash");
-    join(so, sizeof so, test_scratch_dir, "crash_out.txt");
-    join(se, sizeof se, test_scratch_dir, "crash_err.txt");
-    join(running, sizeof running, out, "snow_off");
+    test_join_path(out, sizeof out, test_scratch_dir, "crash");
+    test_join_path(so, sizeof so, test_scratch_dir, "crash_out.txt");
+    test_join_path(se, sizeof se, test_scratch_dir, "crash_err.txt");
+    test_join_path(running, sizeof running, out, "snow_off");
     const char *args[] = {"campaign", "scenarios/dry_on.ini", "scenarios/snow_off.ini",
                           "scenarios/wet_on.ini", "--out", out, "-j", "1", NULL};
     pid_t pid = spawn_cli(args, so, se);
@@ -622,7 +605,7 @@ static void test_dead_worker_costs_only_its_run(void **state)
     char *table = test_read_file(so);
     char *err = test_read_file(se);
     char p[TEST_PATH_MAX];
-    join(p, sizeof p, out, "manifest.tsv");
+    test_join_path(p, sizeof p, out, "manifest.tsv");
     char *m = test_read_file(p);
     assert_non_null(table);
     assert_non_null(err);
@@ -638,7 +621,7 @@ static void test_dead_worker_costs_only_its_run(void **state)
         assert_false(test_exists(running));
     }
     assert_int_equal(count_temporaries(out), 0);
-    join(p, sizeof p, out, "campaign.csv");
+    test_join_path(p, sizeof p, out, "campaign.csv");
     assert_true(test_exists(p));
     free(table);
     free(err);
@@ -696,12 +679,12 @@ static void test_unremovable_old_csv_exits_3(void **state)
     (void)state;
     char out[TEST_PATH_MAX];
     char csv[TEST_PATH_MAX];
-    join(out, sizeof out, test_scratch_dir, "csvdir");
-    join(csv, sizeof csv, out, "campaign.csv");
+    test_join_path(out, sizeof out, test_scratch_dir, "csvdir");
+    test_join_path(csv, sizeof csv, out, "campaign.csv");
     assert_int_equal(mkdir(out, 0777), 0);
     assert_int_equal(mkdir(csv, 0777), 0);
     const char *args[] = {"campaign", "scenarios/dry_on.ini", "--out", out, NULL};
-    expect_cli(args, 3, "campaign.csv: cannot remove");
+    test_expect_cli(args, 3, "campaign.csv: cannot remove");
 }
 
 static void test_resume_distrusts_odd_rows_and_files(void **state)
@@ -711,7 +694,7 @@ static void test_resume_distrusts_odd_rows_and_files(void **state)
     char p[TEST_PATH_MAX];
     char hash[SHA256_HEX_LEN];
     char err[512];
-    join(out, sizeof out, test_scratch_dir, "distrust");
+    test_join_path(out, sizeof out, test_scratch_dir, "distrust");
     const char *args[] = {"campaign", "scenarios/dry_on.ini", "scenarios/dry_off.ini",
                           "scenarios/wet_on.ini", "--out", out, NULL};
     assert_int_equal(test_run_cli(args, NULL, NULL), 0);
@@ -726,7 +709,7 @@ static void test_resume_distrusts_odd_rows_and_files(void **state)
                    "# skidproof campaign manifest 1\nscenario\tinput_sha256\tstatus\tfiles\n"
                    "dry_on\t%s\tok\t-\n", hash);
     char keep[TEST_PATH_MAX];
-    join(keep, sizeof keep, out, "manifest.tsv");
+    test_join_path(keep, sizeof keep, out, "manifest.tsv");
     char *old = test_read_file(keep);
     assert_non_null(old);
     const char *rows = strstr(old, "\ndry_off\t");
@@ -737,9 +720,9 @@ static void test_resume_distrusts_odd_rows_and_files(void **state)
     free(old);
     assert_int_equal(test_write_file(out, "manifest.tsv", text, NULL, 0), 0);
     free(text);
-    join(p, sizeof p, out, "dry_off");
+    test_join_path(p, sizeof p, out, "dry_off");
     assert_int_equal(test_write_file(p, "summary.json", "{\n  oops\n}\n", NULL, 0), 0);
-    join(p, sizeof p, out, "wet_on/summary.json");
+    test_join_path(p, sizeof p, out, "wet_on/summary.json");
     assert_int_equal(unlink(p), 0);
     const char *resume[] = {"campaign", "scenarios/dry_on.ini", "scenarios/dry_off.ini",
                             "scenarios/wet_on.ini", "--out", out, "--resume", NULL};
@@ -754,12 +737,12 @@ static void test_manifest_in_the_way_exits_3(void **state)
     (void)state;
     char out[TEST_PATH_MAX];
     char p[TEST_PATH_MAX];
-    join(out, sizeof out, test_scratch_dir, "manifest_dir");
-    join(p, sizeof p, out, "manifest.tsv");
+    test_join_path(out, sizeof out, test_scratch_dir, "manifest_dir");
+    test_join_path(p, sizeof p, out, "manifest.tsv");
     assert_int_equal(mkdir(out, 0777), 0);
     assert_int_equal(mkdir(p, 0777), 0);
     const char *args[] = {"campaign", "scenarios/dry_on.ini", "--out", out, NULL};
-    expect_cli(args, 3, "manifest.tsv: cannot replace: is a directory");
+    test_expect_cli(args, 3, "manifest.tsv: cannot replace: is a directory");
 }
 
 /* --out so long that DIR/<scenario> no longer fits a path (4096 bytes)
@@ -786,7 +769,7 @@ static void test_too_long_run_path_exits_3(void **state)
     const char *args[] = {"campaign", ini, "--out", out, NULL};
     assert_int_equal(test_run_cli(args, NULL, NULL), 3);
     char p[TEST_PATH_MAX];
-    join(p, sizeof p, out, "manifest.tsv");
+    test_join_path(p, sizeof p, out, "manifest.tsv");
     char *m = test_read_file(p);
     assert_non_null(m);
     assert_non_null(strstr(m, "\na_scenario_name_of_forty_characters_long\t"));
@@ -800,9 +783,9 @@ static void test_no_worker_can_start_exits_1(void **state)
     char out[TEST_PATH_MAX];
     char so[TEST_PATH_MAX];
     char se[TEST_PATH_MAX];
-    join(out, sizeof out, test_scratch_dir, "nofiles");
-    join(so, sizeof so, test_scratch_dir, "nofiles_out.txt");
-    join(se, sizeof se, test_scratch_dir, "nofiles_err.txt");
+    test_join_path(out, sizeof out, test_scratch_dir, "nofiles");
+    test_join_path(so, sizeof so, test_scratch_dir, "nofiles_out.txt");
+    test_join_path(se, sizeof se, test_scratch_dir, "nofiles_err.txt");
     int o = open(so, O_WRONLY | O_CREAT | O_TRUNC, 0644);
     int e = open(se, O_WRONLY | O_CREAT | O_TRUNC, 0644);
     assert_true(o >= 0 && e >= 0);
@@ -845,12 +828,12 @@ static void test_failure_and_sigterm_without_out(void **state)
                                      "damping_quad_ns2pm2 = 0\ndamping_linear_nspm = 0\n",
                                      bad, sizeof bad), 0);
     const char *failing[] = {"campaign", bad, "-j", "2", NULL};
-    expect_cli(failing, 1, "simulation failed");
+    test_expect_cli(failing, 1, "simulation failed");
 
     char so[TEST_PATH_MAX];
     char se[TEST_PATH_MAX];
-    join(so, sizeof so, test_scratch_dir, "term_out.txt");
-    join(se, sizeof se, test_scratch_dir, "term_err.txt");
+    test_join_path(so, sizeof so, test_scratch_dir, "term_out.txt");
+    test_join_path(se, sizeof se, test_scratch_dir, "term_err.txt");
     const char *args[] = {"campaign", "scenarios/snow_off.ini", "scenarios/snow_on.ini",
                           "scenarios/snow_ideal.ini", "scenarios/wetspeed_off.ini",
                           "scenarios/wetspeed_on.ini", "scenarios/wetspeed_ideal.ini",

@@ -17,24 +17,7 @@
 
 
 
-static void join(char *buf, size_t len, const char *a, const char *b)
-{
-    int n = snprintf(buf, len, "%s/%s", a, b);
-    assert_true(n > 0 && (size_t)n < len);
-}
-
 /* Run and expect status; stderr must contain want (if not NULL). */
-static void expect_cli(const char *const *args, int status, const char *want)
-{
-    char *err = NULL;
-    int rc = test_run_cli(args, NULL, &err);
-    if (rc != status || (want != NULL && (err == NULL || strstr(err, want) == NULL))) {
-        fail_msg("status %d (want %d), stderr: %s (want '%s')", rc, status,
-                 err != NULL ? err : "(none)", want != NULL ? want : "");
-    }
-    free(err);
-}
-
 static const char good_ini[] = "[scenario]\nabs_unit = off\n[runway]\nmu_max = 0.6\n"
                                "[sim]\ntrace_decimation = 50\n";
 static const char bad_ini[] = "[scenario]\nabs_unit = off\n[runway]\nmu_mx = 0.6\n";
@@ -43,24 +26,24 @@ static void test_usage_errors_exit_2(void **state)
 {
     (void)state;
     const char *none[] = {NULL};
-    expect_cli(none, 2, NULL);
+    test_expect_cli(none, 2, NULL);
     const char *unknown[] = {"fly", NULL};
-    expect_cli(unknown, 2, "unknown command 'fly'");
+    test_expect_cli(unknown, 2, "unknown command 'fly'");
     const char *no_file[] = {"run", NULL};
-    expect_cli(no_file, 2, "missing SCENARIO.ini");
+    test_expect_cli(no_file, 2, "missing SCENARIO.ini");
     const char *no_out[] = {"run", "scenarios/dry_off.ini", "--out", NULL};
-    expect_cli(no_out, 2, "--out needs a directory");
+    test_expect_cli(no_out, 2, "--out needs a directory");
     const char *bad_opt[] = {"campaign", "--fast", "scenarios", NULL};
-    expect_cli(bad_opt, 2, "unknown option '--fast'");
+    test_expect_cli(bad_opt, 2, "unknown option '--fast'");
     const char *empty_dir[] = {"campaign", test_scratch_dir, NULL};
-    expect_cli(empty_dir, 2, "no *.ini scenario files");
+    test_expect_cli(empty_dir, 2, "no *.ini scenario files");
 }
 
 static void test_help_and_version_exit_0(void **state)
 {
     (void)state;
     char out[TEST_PATH_MAX];
-    join(out, sizeof out, test_scratch_dir, "help.txt");
+    test_join_path(out, sizeof out, test_scratch_dir, "help.txt");
     const char *help[] = {"--help", NULL};
     assert_int_equal(test_run_cli(help, out, NULL), 0);
     char *text = test_read_file(out);
@@ -69,16 +52,16 @@ static void test_help_and_version_exit_0(void **state)
     assert_non_null(strstr(text, "3  output error"));
     free(text);
     const char *version[] = {"--version", NULL};
-    expect_cli(version, 0, NULL);
+    test_expect_cli(version, 0, NULL);
 }
 
 static void test_missing_scenario_exit_2_and_no_output(void **state)
 {
     (void)state;
     char out[TEST_PATH_MAX];
-    join(out, sizeof out, test_scratch_dir, "out_missing");
+    test_join_path(out, sizeof out, test_scratch_dir, "out_missing");
     const char *args[] = {"run", "scenarios/no_such_scenario.ini", "--out", out, NULL};
-    expect_cli(args, 2, "scenarios/no_such_scenario.ini: cannot open: No such file or directory");
+    test_expect_cli(args, 2, "scenarios/no_such_scenario.ini: cannot open: No such file or directory");
     assert_false(test_exists(out));
 }
 
@@ -92,12 +75,12 @@ static void test_bad_scenario_keeps_earlier_outputs(void **state)
     char summary[TEST_PATH_MAX];
     assert_int_equal(test_write_file(test_scratch_dir, "good.ini", good_ini, good, sizeof good), 0);
     assert_int_equal(test_write_file(test_scratch_dir, "bad.ini", bad_ini, bad, sizeof bad), 0);
-    join(out, sizeof out, test_scratch_dir, "out");
-    join(trace, sizeof trace, out, "trace.csv");
-    join(summary, sizeof summary, out, "summary.json");
+    test_join_path(out, sizeof out, test_scratch_dir, "out");
+    test_join_path(trace, sizeof trace, out, "trace.csv");
+    test_join_path(summary, sizeof summary, out, "summary.json");
 
     const char *run_good[] = {"run", good, "--out", out, NULL};
-    expect_cli(run_good, 0, NULL);
+    test_expect_cli(run_good, 0, NULL);
     char *trace_before = test_read_file(trace);
     char *summary_before = test_read_file(summary);
     assert_non_null(trace_before);
@@ -110,7 +93,7 @@ static void test_bad_scenario_keeps_earlier_outputs(void **state)
     int n = snprintf(want, sizeof want, "%s:4: [runway] mu_mx: unknown key", bad);
     assert_true(n > 0 && (size_t)n < sizeof want);
     const char *run_bad[] = {"run", bad, "--out", out, NULL};
-    expect_cli(run_bad, 2, want);
+    test_expect_cli(run_bad, 2, want);
 
     char *trace_after = test_read_file(trace);
     char *summary_after = test_read_file(summary);
@@ -130,14 +113,14 @@ static void test_campaign_with_one_bad_file_writes_nothing(void **state)
     (void)state;
     char sdir[TEST_PATH_MAX];
     char out[TEST_PATH_MAX];
-    join(sdir, sizeof sdir, test_scratch_dir, "scen");
+    test_join_path(sdir, sizeof sdir, test_scratch_dir, "scen");
     assert_int_equal(mkdir(sdir, 0777), 0);
     assert_int_equal(test_write_file(sdir, "a_off.ini", good_ini, NULL, 0), 0);
     assert_int_equal(test_write_file(sdir, "b_off.ini",
                                      "[runway]\n; comment\nmu_max = 1.7\n", NULL, 0), 0);
-    join(out, sizeof out, test_scratch_dir, "camp");
+    test_join_path(out, sizeof out, test_scratch_dir, "camp");
     const char *args[] = {"campaign", sdir, "--out", out, NULL};
-    expect_cli(args, 2, "b_off.ini:3: [runway] mu_max: value 1.7 out of range [0.05, 1.2]");
+    test_expect_cli(args, 2, "b_off.ini:3: [runway] mu_max: value 1.7 out of range [0.05, 1.2]");
     assert_false(test_exists(out));
 }
 
@@ -152,9 +135,9 @@ static void test_campaign_writes_table_csv_and_folders(void **state)
     assert_int_equal(test_write_file(test_scratch_dir, "x_ideal.ini",
                                      "[scenario]\nabs_unit = ideal\n[runway]\nmu_max = 0.6\n",
                                      b, sizeof b), 0);
-    join(out, sizeof out, test_scratch_dir, "camp_ok");
+    test_join_path(out, sizeof out, test_scratch_dir, "camp_ok");
     char table[TEST_PATH_MAX];
-    join(table, sizeof table, test_scratch_dir, "table.txt");
+    test_join_path(table, sizeof table, test_scratch_dir, "table.txt");
     const char *args[] = {"campaign", a, b, "--out", out, NULL};
     assert_int_equal(test_run_cli(args, table, NULL), 0);
     char *text = test_read_file(table);
@@ -162,7 +145,7 @@ static void test_campaign_writes_table_csv_and_folders(void **state)
     assert_non_null(strstr(text, "x_off"));
     assert_non_null(strstr(text, "off/ideal")); /* the comparison table */
     free(text);
-    join(path, sizeof path, out, "campaign.csv");
+    test_join_path(path, sizeof path, out, "campaign.csv");
     char *csv = test_read_file(path);
     assert_non_null(csv);
     size_t lines = 0;
@@ -172,9 +155,9 @@ static void test_campaign_writes_table_csv_and_folders(void **state)
     assert_int_equal(lines, 3); /* header + 2 scenarios */
     assert_non_null(strstr(csv, "stop_distance_m [m]"));
     free(csv);
-    join(path, sizeof path, out, "x_ideal/summary.json");
+    test_join_path(path, sizeof path, out, "x_ideal/summary.json");
     assert_true(test_exists(path));
-    join(path, sizeof path, out, "x_off/trace.csv");
+    test_join_path(path, sizeof path, out, "x_off/trace.csv");
     assert_true(test_exists(path));
 }
 
@@ -194,7 +177,7 @@ static void test_comparison_marks_runs_that_never_stopped(void **state)
                                      "[scenario]\nabs_unit = ideal\n[runway]\nmu_max = 0.4\n",
                                      ideal, sizeof ideal), 0);
     char table[TEST_PATH_MAX];
-    join(table, sizeof table, test_scratch_dir, "short_table.txt");
+    test_join_path(table, sizeof table, test_scratch_dir, "short_table.txt");
     const char *args[] = {"campaign", on, ideal, NULL};
     assert_int_equal(test_run_cli(args, table, NULL), 0);
     char *text = test_read_file(table);
@@ -222,22 +205,22 @@ static void test_output_error_exit_3(void **state)
     char out[TEST_PATH_MAX];
     assert_int_equal(test_write_file(test_scratch_dir, "good.ini", good_ini, good, sizeof good), 0);
     assert_int_equal(test_write_file(test_scratch_dir, "plain_file", "x", blocker, sizeof blocker), 0);
-    join(out, sizeof out, blocker, "sub");
+    test_join_path(out, sizeof out, blocker, "sub");
     const char *args[] = {"run", good, "--out", out, NULL};
-    expect_cli(args, 3, "cannot create");
+    test_expect_cli(args, 3, "cannot create");
 
     /* summary.json is a directory: trace.csv must not be replaced either. */
     char dir[TEST_PATH_MAX];
     char sj[TEST_PATH_MAX];
-    join(dir, sizeof dir, test_scratch_dir, "blocked");
+    test_join_path(dir, sizeof dir, test_scratch_dir, "blocked");
     assert_int_equal(mkdir(dir, 0777), 0);
-    join(sj, sizeof sj, dir, "summary.json");
+    test_join_path(sj, sizeof sj, dir, "summary.json");
     assert_int_equal(mkdir(sj, 0777), 0);
     assert_int_equal(test_write_file(dir, "trace.csv", "old\n", NULL, 0), 0);
     const char *args2[] = {"run", good, "--out", dir, NULL};
-    expect_cli(args2, 3, "summary.json: cannot replace: is a directory");
+    test_expect_cli(args2, 3, "summary.json: cannot replace: is a directory");
     char tr[TEST_PATH_MAX];
-    join(tr, sizeof tr, dir, "trace.csv");
+    test_join_path(tr, sizeof tr, dir, "trace.csv");
     char *old = test_read_file(tr);
     assert_non_null(old);
     assert_string_equal(old, "old\n");
@@ -256,14 +239,14 @@ static void test_simulation_failure_exit_1(void **state)
                                      "damping_linear_nspm = 0\n",
                                      path, sizeof path), 0);
     const char *args[] = {"run", path, NULL};
-    expect_cli(args, 1, "simulation failed");
+    test_expect_cli(args, 1, "simulation failed");
 }
 
 static void test_keys_prints_reference(void **state)
 {
     (void)state;
     char out[TEST_PATH_MAX];
-    join(out, sizeof out, test_scratch_dir, "keys.md");
+    test_join_path(out, sizeof out, test_scratch_dir, "keys.md");
     const char *args[] = {"keys", NULL};
     assert_int_equal(test_run_cli(args, out, NULL), 0);
     char *text = test_read_file(out);
@@ -292,30 +275,30 @@ static void test_option_forms(void **state)
     (void)state;
     char out[TEST_PATH_MAX];
     char arg[TEST_PATH_MAX + 8];
-    join(out, sizeof out, test_scratch_dir, "eq_form");
+    test_join_path(out, sizeof out, test_scratch_dir, "eq_form");
     int n = snprintf(arg, sizeof arg, "--out=%s", out);
     assert_true(n > 0 && (size_t)n < sizeof arg);
     const char *run_eq[] = {"run", "scenarios/dry_ideal.ini", arg, NULL};
-    expect_cli(run_eq, 0, NULL);
+    test_expect_cli(run_eq, 0, NULL);
     char summary[TEST_PATH_MAX];
-    join(summary, sizeof summary, out, "summary.json");
+    test_join_path(summary, sizeof summary, out, "summary.json");
     assert_true(test_exists(summary));
     const char *empty_eq[] = {"run", "scenarios/dry_ideal.ini", "--out=", NULL};
-    expect_cli(empty_eq, 2, "--out needs a directory");
+    test_expect_cli(empty_eq, 2, "--out needs a directory");
     const char *camp_empty_eq[] = {"campaign", "scenarios", "--out=", NULL};
-    expect_cli(camp_empty_eq, 2, "--out needs a directory");
+    test_expect_cli(camp_empty_eq, 2, "--out needs a directory");
     const char *two[] = {"run", "scenarios/dry_ideal.ini", "scenarios/dry_off.ini", NULL};
-    expect_cli(two, 2, "unexpected argument");
+    test_expect_cli(two, 2, "unexpected argument");
     const char *keys_arg[] = {"keys", "extra", NULL};
-    expect_cli(keys_arg, 2, "takes no arguments");
+    test_expect_cli(keys_arg, 2, "takes no arguments");
     const char *run_help[] = {"run", "--help", NULL};
-    expect_cli(run_help, 0, NULL);
+    test_expect_cli(run_help, 0, NULL);
     const char *camp_help[] = {"campaign", "-h", NULL};
-    expect_cli(camp_help, 0, NULL);
+    test_expect_cli(camp_help, 0, NULL);
     const char *no_scen[] = {"campaign", NULL};
-    expect_cli(no_scen, 2, "no scenarios given");
+    test_expect_cli(no_scen, 2, "no scenarios given");
     const char *missing_dir[] = {"campaign", "scenarios", "no_such.ini", NULL};
-    expect_cli(missing_dir, 2, "no_such.ini: cannot open");
+    test_expect_cli(missing_dir, 2, "no_such.ini: cannot open");
 }
 
 static void test_campaign_duplicate_names_exit_2(void **state)
@@ -326,7 +309,7 @@ static void test_campaign_duplicate_names_exit_2(void **state)
     assert_int_equal(test_write_file(test_scratch_dir, "n1.ini", "[scenario]\nname = same\n", a, sizeof a), 0);
     assert_int_equal(test_write_file(test_scratch_dir, "n2.ini", "[scenario]\nname = same\n", b, sizeof b), 0);
     const char *args[] = {"campaign", a, b, NULL};
-    expect_cli(args, 2, "[scenario] name: 'same' already used by");
+    test_expect_cli(args, 2, "[scenario] name: 'same' already used by");
 }
 
 static void test_campaign_output_dir_error_exit_3(void **state)
@@ -335,9 +318,9 @@ static void test_campaign_output_dir_error_exit_3(void **state)
     char blocker[TEST_PATH_MAX];
     char out[TEST_PATH_MAX];
     assert_int_equal(test_write_file(test_scratch_dir, "blocker", "x", blocker, sizeof blocker), 0);
-    join(out, sizeof out, blocker, "camp");
+    test_join_path(out, sizeof out, blocker, "camp");
     const char *args[] = {"campaign", "scenarios/dry_ideal.ini", "--out", out, NULL};
-    expect_cli(args, 3, "cannot create");
+    test_expect_cli(args, 3, "cannot create");
 }
 
 static void test_campaign_with_failed_simulation_exit_1(void **state)
@@ -358,8 +341,8 @@ static void test_campaign_with_failed_simulation_exit_1(void **state)
                                      "[scenario]\ngroup = hard \"landing\", soft strut\n"
                                      "[runway]\nmu_max = 0.5\n",
                                      good, sizeof good), 0);
-    join(out, sizeof out, test_scratch_dir, "camp_fail");
-    join(table, sizeof table, test_scratch_dir, "fail_table.txt");
+    test_join_path(out, sizeof out, test_scratch_dir, "camp_fail");
+    test_join_path(table, sizeof table, test_scratch_dir, "fail_table.txt");
     const char *args[] = {"campaign", bad, good, "--out", out, NULL};
     assert_int_equal(test_run_cli(args, table, NULL), 1);
     char *text = test_read_file(table);
@@ -367,14 +350,14 @@ static void test_campaign_with_failed_simulation_exit_1(void **state)
     assert_non_null(strstr(text, "SIM-FAIL"));
     assert_non_null(strstr(text, "failed")); /* comparison cell of the failed member */
     free(text);
-    join(path, sizeof path, out, "campaign.csv");
+    test_join_path(path, sizeof path, out, "campaign.csv");
     char *csv = test_read_file(path);
     assert_non_null(csv);
     assert_non_null(strstr(csv, "bottom_off,\"hard \"\"landing\"\", soft strut\",off,SIM-FAIL,0,"));
     free(csv);
-    join(path, sizeof path, out, "bottom_off");
+    test_join_path(path, sizeof path, out, "bottom_off");
     assert_false(test_exists(path)); /* no folder for the failed run */
-    join(path, sizeof path, out, "bottom_on/summary.json");
+    test_join_path(path, sizeof path, out, "bottom_on/summary.json");
     assert_true(test_exists(path));
 }
 

@@ -21,17 +21,6 @@
 
 #include "test_files.h"
 
-static void expect_cli(const char *const *args, int status, const char *want)
-{
-    char *err = NULL;
-    int rc = test_run_cli(args, NULL, &err);
-    if (rc != status || (want != NULL && (err == NULL || strstr(err, want) == NULL))) {
-        fail_msg("status %d (want %d), stderr: %s (want '%s')", rc, status,
-                 err != NULL ? err : "(none)", want != NULL ? want : "");
-    }
-    free(err);
-}
-
 static void path_of(char *buf, size_t len, const char *name)
 {
     int n = snprintf(buf, len, "%s/%s", test_scratch_dir, name);
@@ -42,11 +31,11 @@ static void unit_usage_errors(void **state)
 {
     (void)state;
     const char *none[] = {"unit", NULL};
-    expect_cli(none, 2, "missing --listen");
+    test_expect_cli(none, 2, "missing --listen");
     const char *bad[] = {"unit", "--listen", "serial:/dev/ttyS0", NULL};
-    expect_cli(bad, 2, "expected unix:PATH or tcp:HOST:PORT");
+    test_expect_cli(bad, 2, "expected unix:PATH or tcp:HOST:PORT");
     const char *sessions[] = {"unit", "--listen", "unix:/tmp/x.sock", "--sessions", "0", NULL};
-    expect_cli(sessions, 2, "--sessions");
+    test_expect_cli(sessions, 2, "--sessions");
 }
 
 /* scenarios/dry_on.ini with abs_unit = external on the socket, as dir/name. */
@@ -99,12 +88,12 @@ static void run_against_unit_process(void **state)
         _exit(127);
     }
     const char *ext[] = {"run", ini, "--out", out_ext, NULL};
-    expect_cli(ext, 0, NULL); /* the connect waits for the unit to listen */
+    test_expect_cli(ext, 0, NULL); /* the connect waits for the unit to listen */
     int st = 0;
     assert_int_equal(waitpid(pid, &st, 0), pid);
     assert_true(WIFEXITED(st) && WEXITSTATUS(st) == 0);
     const char *on[] = {"run", "scenarios/dry_on.ini", "--out", out_on, NULL};
-    expect_cli(on, 0, NULL);
+    test_expect_cli(on, 0, NULL);
     (void)snprintf(a, sizeof a, "%s/trace.csv", out_ext);
     (void)snprintf(b, sizeof b, "%s/trace.csv", out_on);
     char *ta = test_read_file(a), *tb = test_read_file(b);
@@ -132,7 +121,7 @@ static void run_without_unit_exits_1(void **state)
     write_external(dir, sock, 50000);
     (void)snprintf(ini, sizeof ini, "%s/dry_on.ini", dir);
     const char *args[] = {"run", ini, "--out", out, NULL};
-    expect_cli(args, 1, "no unit listening within timeout_us");
+    test_expect_cli(args, 1, "no unit listening within timeout_us");
     struct stat st;
     assert_int_not_equal(stat(out, &st), 0); /* nothing written */
 }

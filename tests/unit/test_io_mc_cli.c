@@ -52,12 +52,6 @@ static const char g_spec_text[] =
 
 static char g_spec[TEST_PATH_MAX];
 
-static void path_in(char *buf, size_t len, const char *dir, const char *name)
-{
-    int n = snprintf(buf, len, "%s/%s", dir, name);
-    assert_true(n > 0 && (size_t)n < len);
-}
-
 static void write_spec(const char *name, const char *text, char *path)
 {
     assert_int_equal(test_write_file(test_scratch_dir, name, text, path, TEST_PATH_MAX), 0);
@@ -87,7 +81,7 @@ static int mc(const char *spec, const char *out, const char *const *extra, const
 static char *read_in(const char *dir, const char *name)
 {
     char path[TEST_PATH_MAX];
-    path_in(path, sizeof path, dir, name);
+    test_join_path(path, sizeof path, dir, name);
     char *text = test_read_file(path);
     if (text == NULL) {
         fail_msg("%s: cannot read", path);
@@ -158,8 +152,8 @@ static void test_parallel_equals_serial(void **state)
     (void)state;
     char j1[TEST_PATH_MAX];
     char j2[TEST_PATH_MAX];
-    path_in(j1, sizeof j1, test_scratch_dir, "j1");
-    path_in(j2, sizeof j2, test_scratch_dir, "j2");
+    test_join_path(j1, sizeof j1, test_scratch_dir, "j1");
+    test_join_path(j2, sizeof j2, test_scratch_dir, "j2");
     const char *one[] = {"-j", "1", "--runway-m", "700", NULL};
     const char *two[] = {"-j2", "--runway-m=700", NULL};
     char *err = NULL;
@@ -198,7 +192,7 @@ static void test_truncated_normal_column_stays_inside(void **state)
 {
     (void)state;
     char out[TEST_PATH_MAX];
-    path_in(out, sizeof out, test_scratch_dir, "j1");
+    test_join_path(out, sizeof out, test_scratch_dir, "j1");
     char *csv = read_in(out, "samples.csv");
     char *header = line_of(csv, 0);
     size_t mass = column(header, "airframe.mass_kg");
@@ -227,7 +221,7 @@ static void test_stats_fields(void **state)
 {
     (void)state;
     char out[TEST_PATH_MAX];
-    path_in(out, sizeof out, test_scratch_dir, "j1");
+    test_join_path(out, sizeof out, test_scratch_dir, "j1");
     char *json = read_in(out, "stats.json");
     const char *keys[] = {"\"samples\": 8,", "\"seed\": 3,", "\"generator\": \"gsl mt19937\"",
                           "\"seed_derivation\": ", "\"samples_ok\": 8,", "\"confidence\": ",
@@ -273,8 +267,8 @@ static void test_one_sample_reproduces_its_row(void **state)
     (void)state;
     char out[TEST_PATH_MAX];
     char row_file[TEST_PATH_MAX];
-    path_in(out, sizeof out, test_scratch_dir, "j1");
-    path_in(row_file, sizeof row_file, test_scratch_dir, "row5.csv");
+    test_join_path(out, sizeof out, test_scratch_dir, "j1");
+    test_join_path(row_file, sizeof row_file, test_scratch_dir, "row5.csv");
     const char *args[] = {"mc", g_spec, "--sample", "5", "--seed", "3", "--out", out, NULL};
     char *err = NULL;
     int rc = test_run_cli(args, row_file, &err);
@@ -294,7 +288,7 @@ static void test_one_sample_reproduces_its_row(void **state)
 
     /* the folder: scenario.ini, trace.csv, summary.json with the row's figures */
     char dir[TEST_PATH_MAX];
-    path_in(dir, sizeof dir, out, "sample_5");
+    test_join_path(dir, sizeof dir, out, "sample_5");
     assert_int_equal(test_count_entries(dir), 3);
     char *summary = read_in(dir, "summary.json");
     const char *figures[] = {"stop_distance_m", "max_slip_after_spinup", "antiskid_efficiency"};
@@ -314,8 +308,8 @@ static void test_one_sample_reproduces_its_row(void **state)
     /* skidproof run on the scenario file: the same summary */
     char ini[TEST_PATH_MAX];
     char run_out[TEST_PATH_MAX];
-    path_in(ini, sizeof ini, dir, "scenario.ini");
-    path_in(run_out, sizeof run_out, test_scratch_dir, "run5.json");
+    test_join_path(ini, sizeof ini, dir, "scenario.ini");
+    test_join_path(run_out, sizeof run_out, test_scratch_dir, "run5.json");
     const char *run[] = {"run", ini, NULL};
     assert_int_equal(test_run_cli(run, run_out, NULL), 0);
     char *again = test_read_file(run_out);
@@ -335,17 +329,6 @@ static void test_one_sample_reproduces_its_row(void **state)
     free(csv);
 }
 
-static void expect_cli(const char *const *args, int status, const char *want)
-{
-    char *err = NULL;
-    int rc = test_run_cli(args, NULL, &err);
-    if (rc != status || (want != NULL && (err == NULL || strstr(err, want) == NULL))) {
-        fail_msg("status %d (want %d), stderr: %s (want '%s')", rc, status,
-                 err != NULL ? err : "(none)", want != NULL ? want : "");
-    }
-    free(err);
-}
-
 static void test_bad_dispersion_line_is_refused(void **state)
 {
     (void)state;
@@ -355,14 +338,14 @@ static void test_bad_dispersion_line_is_refused(void **state)
                "[runway]\nmu_max = 0.6\n[dispersion]\n"
                "airframe.mass_kg = normal(64000, 3200, 57600, 700000)\n",
                bad);
-    path_in(out, sizeof out, test_scratch_dir, "bad_out");
+    test_join_path(out, sizeof out, test_scratch_dir, "bad_out");
     const char *args[] = {"mc", bad, "--samples", "8", "--out", out, NULL};
-    expect_cli(args, 2,
+    test_expect_cli(args, 2,
                "bad.ini:4: [dispersion] airframe.mass_kg: argument 4 = 700000 outside the key's "
                "range [1000, 600000]");
     assert_false(test_exists(out)); /* refused before anything is written */
     write_spec("bad2.ini", "[dispersion]\nrunway.mu_mx = uniform(0.3, 0.5)\n", bad);
-    expect_cli(args, 2, "bad2.ini:2: [dispersion] runway.mu_mx: [runway] mu_mx is not a scenario key");
+    test_expect_cli(args, 2, "bad2.ini:2: [dispersion] runway.mu_mx: [runway] mu_mx is not a scenario key");
 }
 
 static void test_failed_samples_are_rows(void **state)
@@ -377,7 +360,7 @@ static void test_failed_samples_are_rows(void **state)
                "runway.patch_mu_max = uniform(0.05, 0.8)\n"
                "airframe.mass_kg = choice(64000, 600000)\n",
                spec);
-    path_in(out, sizeof out, test_scratch_dir, "fail_out");
+    test_join_path(out, sizeof out, test_scratch_dir, "fail_out");
     char *err = NULL;
     /* 24 samples: each kind at least once for any seed but with odds of
      * about 1 in 500 (the test uses seed 3, which has all three) */
@@ -414,7 +397,7 @@ static void test_failed_samples_are_rows(void **state)
         char k[16];
         char row_file[TEST_PATH_MAX];
         (void)snprintf(k, sizeof k, "%ld", ks[i]);
-        path_in(row_file, sizeof row_file, test_scratch_dir, "row_fail.csv");
+        test_join_path(row_file, sizeof row_file, test_scratch_dir, "row_fail.csv");
         const char *one[] = {"mc", spec, "--sample", k, "--seed", "3", "--out", out, NULL};
         assert_int_equal(test_run_cli(one, row_file, NULL), 1);
         char *got = test_read_file(row_file);
@@ -435,7 +418,7 @@ static void test_lock_and_stale_temporaries(void **state)
     (void)state;
     char out[TEST_PATH_MAX];
     char stale[TEST_PATH_MAX];
-    path_in(out, sizeof out, test_scratch_dir, "locked");
+    test_join_path(out, sizeof out, test_scratch_dir, "locked");
     assert_int_equal(mkdir(out, 0777), 0);
     char err[512];
     int fd = -1;
@@ -463,8 +446,8 @@ static void test_progress_and_summary(void **state)
     (void)state;
     char out[TEST_PATH_MAX];
     char table[TEST_PATH_MAX];
-    path_in(out, sizeof out, test_scratch_dir, "progress");
-    path_in(table, sizeof table, test_scratch_dir, "summary.txt");
+    test_join_path(out, sizeof out, test_scratch_dir, "progress");
+    test_join_path(table, sizeof table, test_scratch_dir, "summary.txt");
     const char *forced[] = {"--progress", "--runway-m", "650.5", NULL};
     char *err = NULL;
     assert_int_equal(mc(g_spec, out, forced, table, &err), 0);
@@ -484,7 +467,7 @@ static void test_progress_and_summary(void **state)
 static void stop_with(int sig, const char *name)
 {
     char out[TEST_PATH_MAX];
-    path_in(out, sizeof out, test_scratch_dir, name);
+    test_join_path(out, sizeof out, test_scratch_dir, name);
     pid_t pid = fork();
     assert_true(pid >= 0);
     if (pid == 0) {
@@ -497,7 +480,7 @@ static void stop_with(int sig, const char *name)
     }
     /* the lock file and the two temporaries, then a little running */
     char csv[TEST_PATH_MAX];
-    path_in(csv, sizeof csv, out, "samples.csv");
+    test_join_path(csv, sizeof csv, out, "samples.csv");
     for (int tries = 0; tries < 4000 && test_count_entries(out) < 3; tries++) {
         struct timespec ms = {0, 1000000L};
         (void)nanosleep(&ms, NULL);
@@ -526,7 +509,7 @@ static int run_limited(const char *const *args, int resource, rlim_t limit, cons
                        char **err)
 {
     char se[TEST_PATH_MAX];
-    path_in(se, sizeof se, test_scratch_dir, "limited_err.txt");
+    test_join_path(se, sizeof se, test_scratch_dir, "limited_err.txt");
     int o = open(out_file != NULL ? out_file : "/dev/null", O_WRONLY | O_CREAT | O_TRUNC, 0644);
     int e = open(se, O_WRONLY | O_CREAT | O_TRUNC, 0644);
     assert_true(o >= 0 && e >= 0);
@@ -574,7 +557,7 @@ static void test_resource_limits(void **state)
 {
     (void)state;
     char out[TEST_PATH_MAX];
-    path_in(out, sizeof out, test_scratch_dir, "limited");
+    test_join_path(out, sizeof out, test_scratch_dir, "limited");
     const char *all[] = {"mc", g_spec, "--samples", "8", "--out", out, NULL};
     /* 0-2 and the lock (3): no descriptor left to look for temporaries */
     expect_limited(all, RLIMIT_NOFILE, 4, 3, "limited: cannot open: Too many open files");
@@ -596,7 +579,7 @@ static void test_full_stdout_and_files_in_the_way(void **state)
 {
     (void)state;
     char out[TEST_PATH_MAX];
-    path_in(out, sizeof out, test_scratch_dir, "full");
+    test_join_path(out, sizeof out, test_scratch_dir, "full");
     const char *all[] = {"mc", g_spec, "--samples", "8", "--out", out, NULL};
     char *err = NULL;
     assert_int_equal(test_run_cli(all, "/dev/full", &err), 3);
@@ -610,15 +593,15 @@ static void test_full_stdout_and_files_in_the_way(void **state)
     /* a directory where the sample's summary.json or scenario.ini goes */
     char sample[TEST_PATH_MAX];
     char in_way[TEST_PATH_MAX];
-    path_in(sample, sizeof sample, out, "sample_1");
-    path_in(in_way, sizeof in_way, sample, "summary.json");
+    test_join_path(sample, sizeof sample, out, "sample_1");
+    test_join_path(in_way, sizeof in_way, sample, "summary.json");
     test_remove_tree(in_way); /* the file the run above wrote */
     assert_int_equal(mkdir(in_way, 0777), 0);
-    expect_cli(one, 3, "summary.json: cannot replace: is a directory");
-    path_in(in_way, sizeof in_way, sample, "scenario.ini");
+    test_expect_cli(one, 3, "summary.json: cannot replace: is a directory");
+    test_join_path(in_way, sizeof in_way, sample, "scenario.ini");
     test_remove_tree(in_way);
     assert_int_equal(mkdir(in_way, 0777), 0);
-    expect_cli(one, 3, "scenario.ini: cannot replace: is a directory");
+    test_expect_cli(one, 3, "scenario.ini: cannot replace: is a directory");
 }
 
 static void test_too_long_sample_path_exits_3(void **state)
@@ -640,7 +623,7 @@ static void test_too_long_sample_path_exits_3(void **state)
     memset(out + len + 1, 'e', 4075 - len - 1);
     out[4075] = '\0';
     const char *one[] = {"mc", g_spec, "--sample", "5", "--out", out, NULL};
-    expect_cli(one, 3, "/sample_5/scenario.ini: path too long");
+    test_expect_cli(one, 3, "/sample_5/scenario.ini: path too long");
 }
 
 static void test_output_errors(void **state)
@@ -648,8 +631,8 @@ static void test_output_errors(void **state)
     (void)state;
     char out[TEST_PATH_MAX];
     char in_way[TEST_PATH_MAX];
-    path_in(out, sizeof out, test_scratch_dir, "in_the_way");
-    path_in(in_way, sizeof in_way, out, "stats.json");
+    test_join_path(out, sizeof out, test_scratch_dir, "in_the_way");
+    test_join_path(in_way, sizeof in_way, out, "stats.json");
     assert_int_equal(mkdir(out, 0777), 0);
     assert_int_equal(mkdir(in_way, 0777), 0);
     char *err = NULL;
@@ -657,21 +640,21 @@ static void test_output_errors(void **state)
     assert_non_null(strstr(err, "stats.json: cannot replace: is a directory"));
     free(err);
     char csv[TEST_PATH_MAX];
-    path_in(csv, sizeof csv, out, "samples.csv");
+    test_join_path(csv, sizeof csv, out, "samples.csv");
     assert_false(test_exists(csv)); /* all or nothing */
     /* --out below a file */
     char file_out[TEST_PATH_MAX];
-    path_in(file_out, sizeof file_out, g_spec, "out");
+    test_join_path(file_out, sizeof file_out, g_spec, "out");
     err = NULL;
     assert_int_equal(mc(g_spec, file_out, NULL, NULL, &err), 3);
     assert_non_null(strstr(err, "cannot create"));
     free(err);
     /* --sample K where the sample's folder is a file */
     char sample_file[TEST_PATH_MAX];
-    path_in(sample_file, sizeof sample_file, out, "sample_2");
+    test_join_path(sample_file, sizeof sample_file, out, "sample_2");
     assert_int_equal(test_write_file(out, "sample_2", "x", NULL, 0), 0);
     const char *one[] = {"mc", g_spec, "--sample", "2", "--out", out, NULL};
-    expect_cli(one, 3, "sample_2: cannot create");
+    test_expect_cli(one, 3, "sample_2: cannot create");
 }
 
 static void test_bad_options(void **state)
@@ -710,12 +693,12 @@ static void test_bad_options(void **state)
         "--samples needs a value", "--seed needs a value", "--runway-m: value 'abc'",
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
-        expect_cli(cases[i], 2, want[i]);
+        test_expect_cli(cases[i], 2, want[i]);
     }
     const char *help[] = {"mc", "--help", NULL};
-    expect_cli(help, 0, NULL);
+    test_expect_cli(help, 0, NULL);
     const char *h[] = {"mc", g_spec, "-h", NULL};
-    expect_cli(h, 0, NULL);
+    test_expect_cli(h, 0, NULL);
 }
 
 static int setup(void **state)
