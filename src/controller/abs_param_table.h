@@ -22,7 +22,7 @@
  *              LT     field < other (lo is 0, hi the largest value of other - 1)
  *   lo, hi   the static range: the INI range (SI = field / to_field) and the
  *            fuzz harness's draw; for LE, GE and LT rows it contains every
- *            value the relation admits
+ *            value the relation allows
  *   other    the field of the relation (NONE for RANGE and MAX); it comes
  *            earlier in the table, so that a draw in table order can honour it
  *   def      the default (abs_params_default), field units
@@ -204,7 +204,7 @@
       "channel's)")                                                                                   \
     /* SR-14: an unbraked wheel that rolls cannot stop in 0.1 s: from 5 m/s that is 50 m/s^2 at    */ \
     /* the tread, while the only torque against it is the bearings' (the ground drives it). At     */ \
-    /* least 40 ms, the longest window SR-11 admits, in which a wheel at lock_min_speed (<=        */ \
+    /* least 40 ms, the longest window SR-11 allows, in which a wheel at lock_min_speed (<=        */ \
     /* low_speed) gives at least four pulses; without it a sensor dying at 10 m/s on snow let      */ \
     /* the reference fall at ref_decel_limit into the pass-through and locked the wheel 1.1 s      */ \
     X(SPEED, nose_drop_ms, uint16_t, RANGE, 40, 1000, NONE, 100,                                      \
