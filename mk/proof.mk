@@ -37,9 +37,11 @@ PROOF_controller_offline_SCHED := -wp-prover cvc4,z3,cvc5 -wp-par 1
 
 PROOF_MODULES += controller
 # Every function of the unit is in the gate: the laws (abs_law.c), init
-# (abs_init.c), the step with all its stages (abs_step.c) and the defaults
+# (abs_init.c), the warm restart (abs_restart.c), the step with all its
+# stages (abs_step.c) and the defaults
 # (abs_params.c: they satisfy the ranges, SR_11_defaults_in_range).
 PROOF_controller_SRCS  := src/controller/abs_law.c src/controller/abs_init.c src/controller/abs_step.c \
+                          src/controller/abs_restart.c \
                           src/controller/abs_params.c
 PROOF_controller_FLAGS := -cpp-extra-args="-Isrc/controller -Ispec"
 # Parts: Frama-C runs that `make -j2` puts on both cores. WP's simplifier
@@ -78,7 +80,7 @@ PROOF_controller_INIT  := abs_init check_params derive_constants reset_dynamic \
                           check_io speed_params_ok check_thresholds in_range_u32 max_pulses \
                           speed_scale_q8 rate_q8 decel_k press_scale scaling_fits quant_fits \
                           periods_of_ms ramp_per_period drop_speed jerk_pulses jerk_fault_level \
-                          derive_pedal pedal_tolerance derive_nose_drop \
+                          derive_pedal pedal_tolerance derive_nose_drop abs_restart abs_retain latch_of \
                           abs_params_default
 PROOF_controller_stages_FLAGS := -wp-fct $(call comma_list,$(PROOF_controller_NOLET)) -wp-no-let
 PROOF_controller_state_FLAGS  := -wp-fct $(call comma_list,$(PROOF_controller_STATE))

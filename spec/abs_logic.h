@@ -50,12 +50,15 @@
       ref < min ? 0 :
       (wheel * 1024 < enter_q10 * ref ? 1 : (wheel * 1024 >= exit_q10 * ref ? 0 : flag));
 
-    // SR-04: the spin-up latch (cleared airborne, set once up to speed or timed out)
+    // SR-04: the spin-up latch (cleared airborne, set once up to speed or timed out);
+    // SR-15: set on the ground by a declared wheel-sensor failure (the sensor that
+    // would show the spin-up is the failed one)
     logic integer abs_spinup(integer wow, integer spun_up, integer since, integer timeout,
                              integer wheel, integer ref, integer speed, integer ratio_q10,
-                             integer decel, integer accel, integer nose_rolling) =
+                             integer decel, integer accel, integer nose_rolling,
+                             integer wheel_failed) =
       wow == 0 ? 0 :
-      (spun_up != 0 || since >= timeout ||
+      (spun_up != 0 || since >= timeout || wheel_failed == 1 ||
        ((wheel >= speed || nose_rolling == 1) && wheel * 1024 >= ratio_q10 * ref && decel >= -accel)
          ? 1 : 0);
 
@@ -149,6 +152,21 @@
                                      integer scale_q12, integer tol) =
       press_valid == 1 &&
       ((adc * scale_q12) / 4096 > cmd_dac + tol || (adc * scale_q12) / 4096 + tol < cmd_dac) ? 1 : 0;
+
+    // SR-17: a valid pressure count the same as the last period's, once the command has
+    // moved more than tol from where it stood when the count last changed (still > 0:
+    // it moved earlier in this run of equal counts); a live loop changes the count
+    // within milliseconds of such a move, a frozen transducer or ADC never does
+    logic integer abs_press_frozen(integer press_valid, integer adc, integer last_adc,
+                                   integer cmd_dac, integer freeze_dac, integer tol, integer still) =
+      press_valid == 1 && adc == last_adc &&
+      (still > 0 || cmd_dac > freeze_dac + tol || cmd_dac + tol < freeze_dac) ? 1 : 0;
+
+    // SR-17: the command the frozen-reading test measures moves from: the last one
+    // at which the count changed
+    logic integer abs_press_freeze(integer adc, integer last_adc, integer cmd_dac,
+                                   integer freeze_dac) =
+      adc == last_adc ? freeze_dac : cmd_dac;
 
     // SR-18: a speed sensor repeats its last non-zero count on the ground
     logic integer abs_count_repeats(integer wow, integer valid, integer count, integer prev) =

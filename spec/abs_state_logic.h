@@ -132,7 +132,8 @@
      (s)->wow_dead <= 1 &&                                                                \
      1 <= (s)->press_fault_periods <= 20000 && (s)->press_bad <= (s)->press_fault_periods && \
      (s)->press_dead <= 1 && (s)->wheel_same <= (s)->stuck_periods &&                     \
-     (s)->wheel_drop_mmps <= ABS_SPEED_MAX && (s)->wheel_seen <= 1 && (s)->wheel_drop <= 1)
+     (s)->wheel_drop_mmps <= ABS_SPEED_MAX && (s)->wheel_seen <= 1 && (s)->wheel_drop <= 1 && \
+     (s)->press_still <= (s)->press_fault_periods && (s)->press_freeze_dac <= ABS_DAC_MAX)
 
 /* SR-20: the count-plausibility monitors' constants and levels */
 #define abs_jerk_ok(s)                                                                    \

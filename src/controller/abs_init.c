@@ -511,7 +511,8 @@ static void derive_nose_drop(abs_state_t *s, const abs_params_t *p)
             s->recovering, s->modulating, s->situation, s->nose_quiet, s->nose_dead,
             s->wheel_bad, s->wheel_dead, s->nose_same, s->wow_bad, s->wow_dead, s->press_bad,
             s->press_dead, s->wheel_same, s->wheel_seen, s->wheel_drop, s->wheel_jerk, s->nose_jerk,
-            s->pedal_bad, s->pedal_dead, s->pedal_a_dead, s->pedal_b_dead, s->nose_rolled;
+            s->pedal_bad, s->pedal_dead, s->pedal_a_dead, s->pedal_b_dead, s->nose_rolled,
+            s->press_last_adc, s->press_freeze_dac, s->press_still;
     ensures \forall integer j; 0 <= j < ABS_RING_SIZE ==> s->wheel_ring[j] == 0 && s->nose_ring[j] == 0;
     ensures s->head == 0 && s->last_wheel_pulses == 0;
     ensures s->wheel_mmps == 0 && s->nose_mmps == 0 && s->ref_mmps == 0 && s->decel_mmps2 == 0;
@@ -526,6 +527,7 @@ static void derive_nose_drop(abs_state_t *s, const abs_params_t *p)
     ensures s->wheel_jerk == 0 && s->nose_jerk == 0;
     ensures s->pedal_bad == 0 && s->pedal_dead == 0 && s->pedal_a_dead == 0 && s->pedal_b_dead == 0;
     ensures s->nose_rolled == 0;
+    ensures s->press_last_adc == 0 && s->press_freeze_dac == 0 && s->press_still == 0;
 */
 static void reset_dynamic(abs_state_t *s)
 {
@@ -576,6 +578,9 @@ static void reset_dynamic(abs_state_t *s)
     s->pedal_a_dead = 0u;
     s->pedal_b_dead = 0u;
     s->nose_rolled = 0u;
+    s->press_last_adc = 0u;
+    s->press_freeze_dac = 0u;
+    s->press_still = 0u;
 }
 
 /* SR-11: "invalid parameters are refused at init". */

@@ -193,6 +193,9 @@ typedef struct abs_decision {
     uint16_t wheel_jerk;   /* SR-20 monitor: leaky count of implausible wheel-count jumps */
     uint16_t nose_jerk;    /* SR-20 monitor: the same for the nose count */
     uint8_t nose_rolled;   /* SR-14: the nose wheel has rolled on the ground (0 in the air) */
+    uint16_t press_last_adc;   /* SR-17: this period's pressure count, as read */
+    uint16_t press_freeze_dac; /* SR-17: the command when the count last changed */
+    uint16_t press_still;      /* SR-17: unchanged counts since the command moved away, saturating */
 } abs_decision_t;
 
 /* Ranges of the decision record after each stage (macros, not predicates,
@@ -212,7 +215,8 @@ typedef struct abs_decision {
 #define abs_fmea_mon_ok(d, s)                                                             \
     ((d)->nose_same <= (s)->stuck_periods && (d)->wow_bad <= (s)->wow_dead_periods &&  \
      (d)->wow_dead <= 1 && (d)->press_bad <= (s)->press_fault_periods && (d)->press_dead <= 1 && \
-     (d)->wheel_same <= (s)->stuck_periods)
+     (d)->wheel_same <= (s)->stuck_periods && (d)->press_still <= (s)->press_fault_periods &&  \
+     (d)->press_freeze_dac <= ABS_DAC_MAX)
 
 #define abs_jerk_mon_ok(d, s)                                                             \
     ((d)->wheel_jerk <= (s)->jerk_fault_periods && (d)->nose_jerk <= (s)->jerk_fault_periods)
@@ -329,22 +333,39 @@ static void measure_speeds(const abs_state_t *s, uint16_t wheel_pulses, uint16_t
  * or blocked hydraulic line, or a transducer reading zero, stuck or drifted:
  * the unit cannot tell which, so it raises BRAKE_PRESSURE (latched) and stops
  * trusting the reading (the skid-onset pressure comes from the command, as
- * for a saturated transducer, SR-10). A saturated reading is SR-10's. */
+ * for a saturated transducer, SR-10). A saturated reading is SR-10's.
+ * A transducer or ADC frozen near the modulated pressure stays within the
+ * tolerance of a command that swings around it (FM-13: up to 40 s on snow),
+ * so the same fault is raised when the count has not changed for
+ * press_fault_periods since the command moved more than press_tol_dac from
+ * where it stood at the count's last change: a live loop moves the count by
+ * one LSB (20 kPa) within milliseconds of a 1 MPa move. */
 /*@ requires \valid_read(s) && \valid(v) && \valid(d) && \separated(d, s) && \separated(d, v) &&
              \separated(v, s);
     requires s->cmd_q8 <= ABS_CMD_Q8_MAX && s->press_scale_q12 <= 65600;
     requires 1 <= s->press_fault_periods <= 20000 && s->press_bad <= s->press_fault_periods;
     requires s->press_dead <= 1 && v->press_valid <= 1;
     requires v->press_valid == 1 ==> adc < ABS_ADC_MAX;
-    assigns v->press_valid, d->press_bad, d->press_dead;
+    requires s->press_still <= s->press_fault_periods && s->press_freeze_dac <= ABS_DAC_MAX;
+    assigns v->press_valid, d->press_bad, d->press_dead, d->press_last_adc, d->press_freeze_dac,
+            d->press_still;
     ensures d->press_bad <= s->press_fault_periods && d->press_dead <= 1 && v->press_valid <= 1;
+    ensures d->press_still <= s->press_fault_periods && d->press_freeze_dac <= ABS_DAC_MAX;
     ensures v->press_valid == 1 ==> adc < ABS_ADC_MAX;
     ensures SR_17_count: d->press_bad ==
               abs_count(abs_press_disagree(\old(v->press_valid), s->cmd_q8 / 256, adc, s->press_scale_q12,
                                            s->press_tol_dac), s->press_bad, s->press_fault_periods);
+    ensures SR_17_frozen_count: d->press_still ==
+              abs_count(abs_press_frozen(\old(v->press_valid), adc, s->press_last_adc, s->cmd_q8 / 256,
+                                         s->press_freeze_dac, s->press_tol_dac, s->press_still),
+                        s->press_still, s->press_fault_periods);
+    ensures SR_17_freeze_reference: d->press_freeze_dac ==
+              abs_press_freeze(adc, s->press_last_adc, s->cmd_q8 / 256, s->press_freeze_dac);
+    ensures SR_17_last_count: d->press_last_adc == adc;
     ensures SR_17_latched: s->press_dead == 1 ==> d->press_dead == 1;
     ensures SR_17_declared: d->press_dead == 1 <==>
-              (s->press_dead == 1 || d->press_bad == s->press_fault_periods);
+              (s->press_dead == 1 || d->press_bad == s->press_fault_periods ||
+               d->press_still == s->press_fault_periods);
     ensures SR_17_reading_dropped: v->press_valid == (d->press_dead == 1 ? 0 : \old(v->press_valid));
 */
 static void pressure_monitor(const abs_state_t *s, uint16_t adc, abs_inputs_t *v,
@@ -360,12 +381,24 @@ static void pressure_monitor(const abs_state_t *s, uint16_t adc, abs_inputs_t *v
     if (v->press_valid == 1u && (meas_dac > cmd_dac + tol || meas_dac + tol < cmd_dac)) {
         bad = (s->press_bad < s->press_fault_periods) ? (uint16_t)(s->press_bad + 1u) : s->press_bad;
     }
-    const uint8_t dead = (s->press_dead == 1u || bad == s->press_fault_periods) ? 1u : 0u;
+    const uint32_t freeze = s->press_freeze_dac;
+    const uint8_t same = (adc == s->press_last_adc) ? 1u : 0u;
+    uint16_t still = 0u;
+    if (v->press_valid == 1u && same == 1u &&
+        (s->press_still > 0u || cmd_dac > freeze + tol || cmd_dac + tol < freeze)) {
+        still = (s->press_still < s->press_fault_periods) ? (uint16_t)(s->press_still + 1u)
+                                                          : s->press_still;
+    }
+    const uint8_t dead = (s->press_dead == 1u || bad == s->press_fault_periods ||
+                          still == s->press_fault_periods) ? 1u : 0u;
     if (dead == 1u) {
         v->press_valid = 0u;
     }
     d->press_bad = bad;
     d->press_dead = dead;
+    d->press_last_adc = adc;
+    d->press_freeze_dac = (same == 1u) ? s->press_freeze_dac : (uint16_t)cmd_dac;
+    d->press_still = still;
 }
 
 /* SR-19: "a WOW discrete that reads air with the gear rolling is declared
@@ -624,21 +657,27 @@ static uint16_t next_since_wow(uint8_t wow, uint16_t since)
  * own, so a wheel at its ratio has spun up. At touchdown the main wheel has
  * spun up before the nose wheel comes down; after a unit reset on the
  * ground below spinup_speed it would otherwise wait for the timeout with the
- * brakes released (FM-36: 3 s withheld at 6-15 m/s). */
-/*@ requires wow <= 1 && spun_up <= 1 && nose_rolling <= 1;
+ * brakes released (FM-36: 3 s withheld at 6-15 m/s). A declared wheel-sensor
+ * failure (SR-15) ends the wait: the failed sensor cannot show a spin-up,
+ * and waiting would only withhold the crew's manual braking (FM-01: 3 s
+ * after touchdown; after a warm restart with the failure kept, SR-22, the
+ * whole timeout again). */
+/*@ requires wow <= 1 && spun_up <= 1 && nose_rolling <= 1 && wheel_failed <= 1;
     requires 0 <= wheel <= ABS_SPEED_MAX && 0 <= ref <= ABS_SPEED_MAX;
     requires ratio_q10 <= 1024 && speed_mmps <= 60000 && accel_mmps2 <= 200000;
     assigns \nothing;
     ensures \result <= 1;
     ensures wow == 0 ==> \result == 0;
     ensures wow == 1 && spun_up == 1 ==> \result == 1;
+    ensures wow == 1 && wheel_failed == 1 ==> \result == 1;
     ensures SR_04_spinup_rule: \result == abs_spinup(wow, spun_up, since, timeout_periods, wheel, ref,
                                                      speed_mmps, ratio_q10, decel, accel_mmps2,
-                                                     nose_rolling);
+                                                     nose_rolling, wheel_failed);
 */
 static uint8_t spinup_latch(uint8_t wow, uint8_t spun_up, uint16_t since, uint16_t timeout_periods,
                             int32_t wheel, int32_t ref, uint32_t speed_mmps, uint16_t ratio_q10,
-                            int32_t decel, uint32_t accel_mmps2, uint8_t nose_rolling)
+                            int32_t decel, uint32_t accel_mmps2, uint8_t nose_rolling,
+                            uint8_t wheel_failed)
 {
     if (wow == 0u) {
         return 0u;
@@ -647,7 +686,7 @@ static uint8_t spinup_latch(uint8_t wow, uint8_t spun_up, uint16_t since, uint16
      * ground speed: before the nose wheel turns, the reference is the wheel
      * itself, and braking a half spun-up wheel leaves a reference that a deep
      * skid on a low-friction runway drags down with it */
-    if (spun_up != 0u || since >= timeout_periods ||
+    if (spun_up != 0u || since >= timeout_periods || wheel_failed != 0u ||
         ((wheel >= (int32_t)speed_mmps || nose_rolling != 0u) &&
          wheel * 1024 >= (int32_t)ratio_q10 * ref && decel >= -(int32_t)accel_mmps2)) {
         return 1u;
@@ -990,7 +1029,9 @@ static void wheel_monitor(const abs_state_t *s, const abs_params_t *p, const abs
                                                    p->spinup_ratio_q10, d->decel_mmps2,
                                                    p->spinup_accel_mmps2,
                                                    abs_nose_rolling(v->nose_valid, d->nose_dead,
-                                                                    d->nose_mmps, p->low_speed_mmps));
+                                                                    d->nose_mmps, p->low_speed_mmps),
+                                                   d->wheel_dead);
+    ensures SR_15_failed_wheel_spun_up: v->wow == 1 && d->wheel_dead == 1 ==> d->spun_up == 1;
     ensures SR_13_SR_15_passthrough: d->passthrough ==
               (v->armed == 0 || v->wheel_valid == 0 || d->wheel_dead == 1 ||
                d->ref_mmps < p->low_speed_mmps ? 1 : 0);
@@ -1022,7 +1063,8 @@ static void decide_mode(const abs_state_t *s, const abs_params_t *p, const abs_i
                                   d->nose_mmps >= (int32_t)p->low_speed_mmps) ? 1u : 0u;
     const uint8_t spun_up = spinup_latch(v->wow, s->spun_up, since_wow, s->spinup_periods, wheel,
                                          ref, p->spinup_speed_mmps, p->spinup_ratio_q10,
-                                         d->decel_mmps2, p->spinup_accel_mmps2, nose_rolling);
+                                         d->decel_mmps2, p->spinup_accel_mmps2, nose_rolling,
+                                         d->wheel_dead);
     /* SR-13, SR-15: manual braking when the unit cannot or must not modulate */
     const uint8_t passthrough = (v->armed == 0u || v->wheel_valid == 0u || d->wheel_dead != 0u ||
                                  ref < (int32_t)p->low_speed_mmps) ? 1u : 0u;
@@ -1155,6 +1197,8 @@ static void decide_recovery(const abs_state_t *s, const abs_inputs_t *v, uint16_
               d->cmd_q8 >= s->cmd_q8 + s->apply_q8 || d->cmd_q8 == v->demand_dac * 256;
     ensures SR_13_passthrough: d->passthrough == 1 && d->situation == ABS_SIT_INCREASE ==>
               d->cmd_q8 == v->demand_dac * 256;
+    ensures SR_13_SR_15_manual: d->wow == 1 && d->spun_up == 1 && d->passthrough == 1 ==>
+              d->situation == ABS_SIT_INCREASE;
 */
 static void decide_command(const abs_state_t *s, const abs_params_t *p, const abs_inputs_t *v,
                            abs_decision_t *d)
@@ -1269,7 +1313,8 @@ static void store_counts(abs_state_t *s, uint16_t head, uint16_t wheel, uint16_t
             s->reapply_target_dac, s->cmd_q8, s->situation, s->nose_quiet, s->nose_dead,
             s->wheel_bad, s->wheel_dead, s->nose_same, s->wow_bad, s->wow_dead, s->press_bad,
             s->press_dead, s->wheel_same, s->wheel_seen, s->wheel_drop, s->wheel_jerk, s->nose_jerk,
-            s->pedal_bad, s->pedal_dead, s->pedal_a_dead, s->pedal_b_dead, s->nose_rolled, *out;
+            s->pedal_bad, s->pedal_dead, s->pedal_a_dead, s->pedal_b_dead, s->nose_rolled,
+            s->press_last_adc, s->press_freeze_dac, s->press_still, *out;
     // abs_state_ok(s), part by part (one goal for all of it timed out; with
     // the FMEA monitors' stores, initialized on its own too)
     ensures s->initialized == 1;
@@ -1300,6 +1345,8 @@ static void store_counts(abs_state_t *s, uint16_t head, uint16_t wheel, uint16_t
     ensures s->nose_same == \old(d->nose_same) && s->wheel_same == \old(d->wheel_same);
     ensures s->wow_bad == \old(d->wow_bad) && s->wow_dead == \old(d->wow_dead);
     ensures s->press_bad == \old(d->press_bad) && s->press_dead == \old(d->press_dead);
+    ensures s->press_last_adc == \old(d->press_last_adc) &&
+            s->press_freeze_dac == \old(d->press_freeze_dac) && s->press_still == \old(d->press_still);
     ensures s->nose_quiet == \old(d->nose_quiet) && s->nose_dead == \old(d->nose_dead) &&
             s->nose_rolled == \old(d->nose_rolled) && s->nose_drop_periods == \old(s->nose_drop_periods);
     ensures s->wheel_bad == \old(d->wheel_bad) && s->wheel_dead == \old(d->wheel_dead);
@@ -1384,6 +1431,9 @@ static void store_state(abs_state_t *s, abs_output_t *out, const abs_decision_t 
     s->pedal_a_dead = in.pedal_a_dead;
     s->pedal_b_dead = in.pedal_b_dead;
     s->nose_rolled = n.nose_rolled;
+    s->press_last_adc = n.press_last_adc;
+    s->press_freeze_dac = n.press_freeze_dac;
+    s->press_still = n.press_still;
 }
 
 /* Every stage before store_state reads the state as it was at entry. */

@@ -126,6 +126,10 @@ typedef struct abs_state {
     /* SR-14 after the nose wheel has rolled */
     uint16_t nose_drop_periods;  /* silent periods of a rolled nose wheel that declare its sensor failed */
     uint8_t nose_rolled;         /* the nose wheel has read low_speed or faster on the ground (0 in the air) */
+    /* SR-17 frozen reading */
+    uint16_t press_last_adc;     /* the pressure count of the last period, as read */
+    uint16_t press_freeze_dac;   /* the command (DAC counts) when the count last changed */
+    uint16_t press_still;        /* periods of an unchanged count since the command moved away, saturating */
 } abs_state_t;
 
 #include "../../spec/abs_state_logic.h"
@@ -143,6 +147,57 @@ typedef struct abs_state {
     ensures \result != ABS_PARAM_OK ==> s->initialized == 0;
 */
 int abs_init(abs_state_t *s, const abs_params_t *p);
+
+/* The latched failures that survive a warm restart (SR-22). A watchdog or
+ * brown-out reset during the rollout does not clear the memory that holds
+ * them (a real unit's retained RAM and fault record), so the unit restarts
+ * with the failures it had declared instead of needing each monitor's time
+ * again with the failed sensor in use (a dead wheel sensor: 2 s of SR-15,
+ * braking withheld meanwhile). A power-up or a maintenance clear starts from
+ * abs_init with none. */
+typedef struct abs_retained {
+    uint8_t wheel_dead;   /* SR-15, SR-18, SR-20: wheel sensor failed */
+    uint8_t nose_dead;    /* SR-14, SR-18, SR-20: nose sensor failed */
+    uint8_t wow_dead;     /* SR-19: WOW discrete failed */
+    uint8_t press_dead;   /* SR-17: pressure loop failed */
+    uint8_t pedal_dead;   /* SR-21: the pedal channels disagreed */
+    uint8_t pedal_a_dead; /* SR-21: channel A out of use */
+    uint8_t pedal_b_dead; /* SR-21: channel B out of use */
+} abs_retained_t;
+
+/* Copies the latched failures into the retained record (the host or the
+ * unit's executive calls it after each step). [SR-22] */
+/*@ requires \valid_read(s) && \valid(r) && \separated(s, r);
+    assigns *r;
+    ensures SR_22_recorded: r->wheel_dead == s->wheel_dead && r->nose_dead == s->nose_dead &&
+              r->wow_dead == s->wow_dead && r->press_dead == s->press_dead &&
+              r->pedal_dead == s->pedal_dead && r->pedal_a_dead == s->pedal_a_dead &&
+              r->pedal_b_dead == s->pedal_b_dead;
+*/
+void abs_retain(const abs_state_t *s, abs_retained_t *r);
+
+/* Warm restart: abs_init, then every failure the retained record holds is
+ * latched again. A non-zero byte counts as a failure: a corrupted record
+ * errs towards manual braking, never towards trusting a failed sensor.
+ * [SR-22] */
+/*@ requires \valid(s) && \valid_read(p) && \valid_read(r) && \separated(s, p, r);
+    assigns *s;
+    ensures 0 <= \result < ABS_PARAM_COUNT;
+    ensures SR_11_refuse_invalid: !\old(abs_params_ok(p)) ==> \result != ABS_PARAM_OK;
+    ensures SR_22_valid_state: \result == ABS_PARAM_OK ==> abs_state_ok(s);
+    ensures SR_22_restored: \result == ABS_PARAM_OK ==>
+              s->wheel_dead == (\old(r->wheel_dead) != 0 ? 1 : 0) &&
+              s->nose_dead == (\old(r->nose_dead) != 0 ? 1 : 0) &&
+              s->wow_dead == (\old(r->wow_dead) != 0 ? 1 : 0) &&
+              s->press_dead == (\old(r->press_dead) != 0 ? 1 : 0) &&
+              s->pedal_dead == (\old(r->pedal_dead) != 0 ? 1 : 0) &&
+              s->pedal_a_dead == (\old(r->pedal_a_dead) != 0 ? 1 : 0) &&
+              s->pedal_b_dead == (\old(r->pedal_b_dead) != 0 ? 1 : 0);
+    ensures SR_22_restart_released: \result == ABS_PARAM_OK ==>
+              s->cmd_q8 == 0 && s->situation == ABS_SIT_AIRBORNE;
+    ensures \result != ABS_PARAM_OK ==> s->initialized == 0;
+*/
+int abs_restart(abs_state_t *s, const abs_params_t *p, const abs_retained_t *r);
 
 /* Text for an abs_init result code (never NULL). */
 /*@ assigns \nothing;
@@ -281,6 +336,8 @@ const char *abs_param_error_text(int code);
               out->antiskid_inop == 1 && s->modulating == 0 &&
               abs_fault_set(out->faults, ABS_FAULT_WHEEL_SENSOR) &&
               (out->situation == ABS_SIT_INCREASE ==> out->valve_dac == \old(abs_demand_of(in, s)));
+    ensures SR_15_declared_manual_braking: s->wheel_dead == 1 && s->wow == 1 ==>
+              out->situation == ABS_SIT_INCREASE && out->valve_dac == \old(abs_demand_of(in, s));
     ensures SR_16_reference: s->ref_mmps ==
               \let nose_ok = abs_nose_usable(\old(in->nose_pulses) <= s->nose_max_pulses ? 1 : 0, s->nose_dead);
               abs_ref(\old(s->ref_mmps), nose_ok == 1 ? s->ref_ramp_mmps : s->ref_fault_ramp_mmps,
@@ -290,9 +347,20 @@ const char *abs_param_error_text(int code);
                                            \old(s->cmd_q8) / 256, \old(in->brake_pressure_adc),
                                            s->press_scale_q12, s->press_tol_dac),
                         \old(s->press_bad), s->press_fault_periods);
+    ensures SR_17_frozen_count: s->press_still ==
+              abs_count(abs_press_frozen(\old(in->brake_pressure_adc) < ABS_ADC_MAX ? 1 : 0,
+                                         \old(in->brake_pressure_adc), \old(s->press_last_adc),
+                                         \old(s->cmd_q8) / 256, \old(s->press_freeze_dac), s->press_tol_dac,
+                                         \old(s->press_still)),
+                        \old(s->press_still), s->press_fault_periods);
+    ensures SR_17_freeze_reference: s->press_freeze_dac ==
+              abs_press_freeze(\old(in->brake_pressure_adc), \old(s->press_last_adc), \old(s->cmd_q8) / 256,
+                               \old(s->press_freeze_dac));
+    ensures SR_17_last_count: s->press_last_adc == \old(in->brake_pressure_adc);
     ensures SR_17_latched: \old(s->press_dead) == 1 ==> s->press_dead == 1;
     ensures SR_17_declared: s->press_dead == 1 <==>
-              (\old(s->press_dead) == 1 || s->press_bad == s->press_fault_periods);
+              (\old(s->press_dead) == 1 || s->press_bad == s->press_fault_periods ||
+               s->press_still == s->press_fault_periods);
     ensures SR_17_fault_discrete: s->press_dead == 1 ==> abs_fault_set(out->faults, ABS_FAULT_BRAKE_PRESSURE);
     ensures SR_17_onset_from_command: s->press_dead == 1 && s->onset_dac != \old(s->onset_dac) ==>
               s->onset_dac == \old(s->cmd_q8) / 256;

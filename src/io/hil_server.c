@@ -21,6 +21,7 @@ void hil_server_stop(void)
 typedef struct unit_session {
     abs_params_t p;
     abs_state_t s;
+    abs_retained_t kept; /* the latched failures a RESET keeps (SR-22) */
     int ready;         /* abs_init accepted the configuration */
     uint32_t next_seq; /* sequence number the next request must carry */
 } unit_session_t;
@@ -36,9 +37,12 @@ static void reply_error(int fd, const hil_msg_t *req, int code, int64_t timeout_
     (void)hil_send(fd, &e, timeout_us);
 }
 
-static void configure(unit_session_t *u, const hil_msg_t *req, hil_msg_t *rep)
+/* HELLO powers the unit up (abs_init); RESET is a warm restart that keeps
+ * the failures latched before it, as the linked unit's injected reset. */
+static void configure(unit_session_t *u, const hil_msg_t *req, hil_msg_t *rep, int warm)
 {
-    int rc = abs_init(&u->s, &u->p);
+    int rc = warm ? abs_restart(&u->s, &u->p, &u->kept) : abs_init(&u->s, &u->p);
+    abs_retain(&u->s, &u->kept);
     u->ready = rc == ABS_PARAM_OK;
     rep->type = HIL_MSG_CONFIG;
     rep->config.init_rc = (uint16_t)rc;
@@ -59,19 +63,20 @@ static int answer(unit_session_t *u, const abs_params_t *base, const hil_msg_t *
     case HIL_MSG_HELLO:
         u->p = *base;
         u->p.io = req->io;
-        configure(u, req, rep);
+        configure(u, req, rep, 0);
         return HIL_OK;
     case HIL_MSG_RESET:
         if (!u->ready) {
             return HIL_ERR_UNEXPECTED;
         }
-        configure(u, req, rep);
+        configure(u, req, rep, 1);
         return HIL_OK;
     case HIL_MSG_FRAME:
         if (!u->ready) {
             return HIL_ERR_UNEXPECTED; /* no accepted HELLO yet */
         }
         abs_step(&u->s, &u->p, &req->frame, &rep->out);
+        abs_retain(&u->s, &u->kept);
         rep->type = HIL_MSG_OUTPUT;
         rep->view.decel_mmps2 = u->s.decel_mmps2;
         rep->view.ref_mmps = u->s.ref_mmps;

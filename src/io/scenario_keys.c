@@ -258,7 +258,7 @@ const key_desc_t scenario_keys[] = {
     KD("faults", "valve_open_time_s", offsetof(scenario_file_t, sc.faults.valve_open_time_s), "s", -1, 1000, "servo valve stuck open to supply from this time (FM-25; < 0 = never)"),
     KD("faults", "valve_closed_time_s", offsetof(scenario_file_t, sc.faults.valve_closed_time_s), "s", -1, 1000, "servo valve stuck closed to return from this time (FM-26; < 0 = never)"),
     KD("faults", "missed_period_time_s", offsetof(scenario_file_t, sc.faults.missed_period_time_s), "s", -1, 1000, "the unit misses the first control period at or after this time: the valve keeps its command, the next frame counts two periods of pulses (FM-35; < 0 = never)"),
-    KD("faults", "unit_reset_time_s", offsetof(scenario_file_t, sc.faults.unit_reset_time_s), "s", -1, 1000, "the unit is reset (abs_init) at the first control period at or after this time (FM-36; < 0 = never)"),
+    KD("faults", "unit_reset_time_s", offsetof(scenario_file_t, sc.faults.unit_reset_time_s), "s", -1, 1000, "the unit is reset at the first control period at or after this time: a warm restart (abs_restart) or, with unit_reset_warm = 0, a power-up (abs_init) (FM-36; < 0 = never)"),
     KD("faults", "inop_stuck_off_time_s", offsetof(scenario_file_t, sc.faults.inop_stuck_off_time_s), "s", -1, 1000, "the antiskid-inop annunciation reads off from this time, whatever the unit drives (FM-39; < 0 = never)"),
     KD("faults", "main_sensor_dropout_time_s", offsetof(scenario_file_t, sc.faults.main_sensor_dropout_time_s), "s", -1, 1000, "main-wheel sensor signal drops out intermittently from this time: the pulses during each dropout are lost (FM-03; < 0 = never)"),
     KD("faults", "main_sensor_noise_time_s", offsetof(scenario_file_t, sc.faults.main_sensor_noise_time_s), "s", -1, 1000, "spurious main-wheel pulses (interference) are counted from this time (FM-04; < 0 = never)"),
@@ -280,6 +280,7 @@ const key_desc_t scenario_keys[] = {
     KD("faults", "supply_reduced_pa", offsetof(scenario_file_t, sc.fault_params.supply_reduced_pa), "Pa", 0, 4e7, "supply pressure after the reduction (below [hydraulics] supply_pressure_pa)"),
     KD("faults", "brake_leak_flow_m3ps", offsetof(scenario_file_t, sc.fault_params.brake_leak_flow_m3ps), "m^3/s", 1e-7, 1e-2, "leak flow with the nominal supply pressure across the leak (orifice: flow ~ sqrt of the pressure)"),
     KD("faults", "brake_leak_fluid_m3", offsetof(scenario_file_t, sc.fault_params.brake_leak_fluid_m3), "m^3", 1e-5, 1, "fluid the system can lose through the leak before the pump runs dry"),
+    KI("faults", "unit_reset_warm", offsetof(scenario_file_t, sc.fault_params.unit_reset_warm), "-", 0, 1, "1: the injected reset keeps the unit's retained failure record (a watchdog or brown-out reset, SR-22); 0: the record is lost too (a power interruption: the unit starts as at power-up); the linked unit only (an external unit restarts as it is built; the bench emulation of skidproof unit keeps the record)"),
     /* END GENERATED ROWS */
 };
 

@@ -68,7 +68,7 @@ typedef struct sim_faults {
     double valve_open_time_s;         /* servo valve stuck open to supply from this time (FM-25; < 0 = never); default -1 */
     double valve_closed_time_s;       /* servo valve stuck closed to return from this time (FM-26; < 0 = never); default -1 */
     double missed_period_time_s;      /* the unit misses the first control period at or after this time: the valve keeps its command, the next frame counts two periods of pulses (FM-35; < 0 = never); default -1 */
-    double unit_reset_time_s;         /* the unit is reset (abs_init) at the first control period at or after this time (FM-36; < 0 = never); default -1 */
+    double unit_reset_time_s;         /* the unit is reset at the first control period at or after this time: a warm restart (abs_restart) or, with unit_reset_warm = 0, a power-up (abs_init) (FM-36; < 0 = never); default -1 */
     double inop_stuck_off_time_s;     /* the antiskid-inop annunciation reads off from this time, whatever the unit drives (FM-39; < 0 = never); default -1 */
     double main_sensor_dropout_time_s;/* main-wheel sensor signal drops out intermittently from this time: the pulses during each dropout are lost (FM-03; < 0 = never); default -1 */
     double main_sensor_noise_time_s;  /* spurious main-wheel pulses (interference) are counted from this time (FM-04; < 0 = never); default -1 */
@@ -98,6 +98,7 @@ typedef struct sim_fault_params {
     double supply_reduced_pa;         /* supply pressure after the reduction (below [hydraulics] supply_pressure_pa); default 1e7; range 0..4e7 */
     double brake_leak_flow_m3ps;      /* leak flow with the nominal supply pressure across the leak (orifice: flow ~ sqrt of the pressure); default 2e-4; range 1e-7..1e-2 */
     double brake_leak_fluid_m3;       /* fluid the system can lose through the leak before the pump runs dry; default 0.002; range 1e-5..1 */
+    int unit_reset_warm;              /* 1: the injected reset keeps the unit's retained failure record (a watchdog or brown-out reset, SR-22); 0: the record is lost too (a power interruption: the unit starts as at power-up); the linked unit only (an external unit restarts as it is built; the bench emulation of skidproof unit keeps the record); default 1; range 0..1 */
 } sim_fault_params_t;
 
 /* Every field of sim_faults_t (fault_onset, the FMEA grid); the static

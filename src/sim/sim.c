@@ -23,6 +23,7 @@ typedef struct sim_run_ctx {
     const scenario_t *sc;
     abs_params_t abs;
     abs_state_t unit;
+    abs_retained_t retained; /* the unit's retained failure record (SR-22), after its last step */
     hwio_state_t hw;
     plant_state_t plant;
     plant_aux_t aux;
@@ -144,6 +145,7 @@ static int config_ok(const scenario_t *sc, char *why, size_t len)
          sc->faults.supply_reduced_time_s >= 0.0 ? sc->plant.hydraulics.supply_pressure_pa : 4e7},
         {"faults.brake_leak_flow_m3ps", fp->brake_leak_flow_m3ps, 1e-7, 1e-2},
         {"faults.brake_leak_fluid_m3", fp->brake_leak_fluid_m3, 1e-5, 1.0},
+        {"faults.unit_reset_warm", (double)fp->unit_reset_warm, 0.0, 1.0},
     };
     for (size_t i = 0; i < sizeof r / sizeof r[0]; ++i) {
         range_check_t one = {r[i].v, r[i].lo, r[i].hi};
@@ -254,9 +256,15 @@ static int unit_period(sim_run_ctx_t *c, char *err, size_t len)
     } else if (sc->abs_unit == SIM_ABS_ON) {
         if (!c->reset_done && hwio_fault_active(f->unit_reset_time_s, t)) {
             c->reset_done = 1;
-            (void)abs_init(&c->unit, &c->abs); /* accepted at setup: the same parameters */
+            /* accepted at setup: the same parameters */
+            if (sc->fault_params.unit_reset_warm == 1) {
+                (void)abs_restart(&c->unit, &c->abs, &c->retained);
+            } else {
+                (void)abs_init(&c->unit, &c->abs);
+            }
         }
         abs_step(&c->unit, &c->abs, &fr, &c->out);
+        abs_retain(&c->unit, &c->retained);
     } else if (sc->abs_unit == SIM_ABS_OFF) {
         c->out.valve_dac = hwio_pedal_to_dac(fr.pedal_adc);
         c->out.antiskid_inop = 1u;

@@ -182,6 +182,59 @@ static void test_SR_17_valve_stuck_closed_annunciated(void **state)
     assert_int_equal(f.stopped, 0);
 }
 
+/* SR-17: transducer frozen at the first skid on wet (1.828 s, the pressure
+ * then near the modulated level, within 1 MPa of the command for most of
+ * each cycle); before the frozen-reading rule: BRAKE_PRESSURE after 11.9 s,
+ * x1.136. Measured with it: after 0.336 s, x1.003. */
+static void test_SR_17_frozen_reading_during_modulation_wet(void **state)
+{
+    (void)state;
+    sim_summary_t f, n;
+    run_with_fault("scenarios/wet_on.ini", "pressure_stuck_time_s", 1.828, &f, &n);
+    check_declared("pressure frozen, wet, 1.828 s", &f, &n, ABS_FAULT_BRAKE_PRESSURE, 0.5, 1.01);
+}
+
+/* Counts the 2E periods at or after a time (the trace has one row per
+ * control period in the fmea scenarios). */
+typedef struct {
+    double from_s;
+    long no_spinup_periods;
+} sit_count_t;
+
+static int count_no_spinup(const sim_trace_row_t *row, void *ctx)
+{
+    sit_count_t *c = ctx;
+    if (row->time_s >= c->from_s && row->situation == 2u) { /* 2E: the trace numbers the situations 1..10 */
+        c->no_spinup_periods++;
+    }
+    return 0;
+}
+
+/* SR-22, SR-15: the wheel sensor dies at 5 s on wet (WHEEL after 2 s),
+ * the unit is reset at 8 s. Warm restart: the failure kept, the pedal
+ * passes through from the first period after the reset (no 2E at all).
+ * Power-up: the failure forgotten, 2E withholds the brake until SR-15
+ * declares it again (999 periods, 2 s) and the stop is 77 m longer
+ * (measured 1139.4 m against 1216.3 m). */
+static void test_SR_22_reset_after_wheel_sensor_failure_wet(void **state)
+{
+    (void)state;
+    sim_summary_t warm, cold;
+    sit_count_t w = {8.0, 0};
+    sit_count_t c = {8.0, 0};
+    test_run_scenario_traced("scenarios/fmea/wet_main5_reset8_on.ini", count_no_spinup, &w, &warm);
+    test_run_scenario_traced("scenarios/fmea/wet_main5_reset8_cold_on.ini", count_no_spinup, &c,
+                             &cold);
+    assert_int_equal(w.no_spinup_periods, 0);
+    assert_true(c.no_spinup_periods > 900);
+    assert_true((warm.faults_seen & ABS_FAULT_WHEEL_SENSOR) != 0u);
+    assert_true(warm.stopped && cold.stopped);
+    if (warm.stop_distance_m > cold.stop_distance_m - 50.0) {
+        fail_msg("warm restart %.1f m, power-up %.1f m: the kept failure should save > 50 m",
+                 warm.stop_distance_m, cold.stop_distance_m);
+    }
+}
+
 /* SR-20: drop-outs of the main-wheel sensor (0.5 ms at 50 ms mean gaps)
  * from 5 s on wet; before: 1508.0 m (x1.75), unannunciated (spurious 4E
  * releases). Measured: WHEEL after 0.520 s, 1048.7 m, manual braking from
@@ -284,6 +337,8 @@ int main(void)
         cmocka_unit_test(test_SR_11_coarse_control_period_refused_at_load),
         cmocka_unit_test(test_SR_17_pressure_reading_zero_wet),
         cmocka_unit_test(test_SR_17_valve_stuck_closed_annunciated),
+        cmocka_unit_test(test_SR_17_frozen_reading_during_modulation_wet),
+        cmocka_unit_test(test_SR_22_reset_after_wheel_sensor_failure_wet),
         cmocka_unit_test(test_SR_18_stuck_nose_count_wet),
         cmocka_unit_test(test_SR_18_stuck_wheel_count_snow),
         cmocka_unit_test(test_SR_19_wow_stuck_air_dry),

@@ -113,6 +113,8 @@ static void compare_one(const char *path, hil_transport_kind_t kind, const char 
     if (with_unit_faults) {
         f.sc.faults.unit_reset_time_s = 3.0;
         f.sc.faults.missed_period_time_s = 2.5;
+        /* a failure latched before the reset: both units keep it (SR-22) */
+        f.sc.faults.pressure_zero_time_s = 1.0;
     }
     run_bytes_t on, ext;
     run_to_bytes(&f, NULL, &on);

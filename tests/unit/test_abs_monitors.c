@@ -1,5 +1,5 @@
 /* test_abs_monitors.c -- the unit's FMEA monitors (spec/fmea.md): the
- * pressure-command disagreement (SR-17), a speed sensor repeating its count
+ * pressure-command disagreement and the frozen pressure reading (SR-17), a speed sensor repeating its count
  * (SR-18) and the WOW cross-check (SR-19). Each is driven to one period
  * short of its declaration and then over it, so that an off-by-one in a
  * count, a wrong comparison or a lost latch fails a test; and each is shown
@@ -96,6 +96,80 @@ static void test_SR_17_transients_and_tolerance_not_declared(void **state)
     r.press_adc = adc_of_kpa(20684.0 - 1100.0);
     rig_step(&r, 58.2, 60.0, 1023u, 1u, 1u);
     assert_int_equal(r.s.press_bad, 1u);
+}
+
+/* SR-17: "a frozen pressure reading raises a fault". The reading frozen at
+ * the pressure the brake holds (no disagreement), then the command moved
+ * 250 DAC counts (1.26 MPa, above press_tol_dac) down for one period and
+ * back: the disagreement count restarts once the command is back within
+ * the tolerance, the frozen count does not, and BRAKE_PRESSURE comes after
+ * exactly press_fault_periods of the unchanged count after the move. */
+static void test_SR_17_frozen_reading_declared(void **state)
+{
+    (void)state;
+    rig_t r;
+    rig_init(&r);
+    rig_rollout(&r, 60.0);
+    const int n = (int)r.s.press_fault_periods;
+    r.press_adc = ideal_press_adc(r.out.valve_dac);
+    rig_step(&r, 58.2, 60.0, 1023u, 1u, 1u);
+    assert_int_equal(r.s.press_still, 0u);
+    rig_step(&r, 58.2, 60.0, 973u, 1u, 1u); /* demand 3845 */
+    assert_int_equal(r.out.valve_dac, 3845u);
+    assert_int_equal(r.s.press_still, 0u); /* the move is seen in the next period */
+    for (int i = 1; i < n; i++) {
+        rig_step(&r, 58.2, 60.0, 1023u, 1u, 1u);
+        assert_int_equal(r.s.press_still, (unsigned)i);
+        assert_int_equal(r.out.faults, 0u);
+    }
+    assert_true(r.s.press_bad < (unsigned)n - 1u);
+    rig_step(&r, 58.2, 60.0, 1023u, 1u, 1u);
+    assert_int_equal(r.s.press_still, (unsigned)n);
+    assert_int_equal(r.s.press_dead, 1u);
+    assert_int_equal(r.out.faults, ABS_FAULT_BRAKE_PRESSURE);
+}
+
+/* SR-17: no frozen reading without a command move beyond the tolerance
+ * (a steady brake legitimately reads one count for ever), and a reading
+ * that changes by one count restarts the test from the command of that
+ * period; a live loop (the rig's ideal brake) under a moving command never
+ * counts. */
+static void test_SR_17_steady_or_live_reading_not_frozen(void **state)
+{
+    (void)state;
+    rig_t r;
+    rig_init(&r);
+    rig_rollout(&r, 60.0);
+    const int n = (int)r.s.press_fault_periods;
+    const uint16_t held = ideal_press_adc(r.out.valve_dac);
+    r.press_adc = held;
+    /* steady demand, moves of 150 DAC counts (0.76 MPa, within the tolerance) */
+    for (int i = 0; i < 5 * n; i++) {
+        rig_step(&r, 58.2, 60.0, (i % 40) == 0 ? 993u : 1023u, 1u, 1u);
+        assert_int_equal(r.s.press_still, 0u);
+    }
+    /* a move beyond it, then a one-count change half-way */
+    rig_step(&r, 58.2, 60.0, 973u, 1u, 1u);
+    for (int i = 0; i < n / 2; i++) {
+        rig_step(&r, 58.2, 60.0, 1023u, 1u, 1u);
+    }
+    assert_true(r.s.press_still > 0u);
+    r.press_adc = held - 1;
+    rig_step(&r, 58.2, 60.0, 1023u, 1u, 1u);
+    assert_int_equal(r.s.press_still, 0u);
+    assert_int_equal(r.s.press_freeze_dac, r.out.valve_dac);
+    for (int i = 0; i < 2 * n; i++) {
+        rig_step(&r, 58.2, 60.0, 1023u, 1u, 1u);
+    }
+    assert_int_equal(r.s.press_still, 0u);
+    assert_int_equal(r.out.faults, 0u);
+    /* the ideal brake follows a command swinging by 1.26 MPa */
+    r.press_adc = -1;
+    for (int i = 0; i < 10 * n; i++) {
+        rig_step(&r, 58.2, 60.0, (i % 50) < 5 ? 973u : 1023u, 1u, 1u);
+        assert_int_equal(r.s.press_still, 0u);
+    }
+    assert_int_equal(r.out.faults, 0u);
 }
 
 /* Steps with hand-made counts: wheel and nose as given, each plus one in
@@ -258,6 +332,8 @@ int main(void)
         cmocka_unit_test(test_SR_17_pressure_reading_lost_declared),
         cmocka_unit_test(test_SR_17_pressure_without_command_declared),
         cmocka_unit_test(test_SR_17_transients_and_tolerance_not_declared),
+        cmocka_unit_test(test_SR_17_frozen_reading_declared),
+        cmocka_unit_test(test_SR_17_steady_or_live_reading_not_frozen),
         cmocka_unit_test(test_SR_18_stuck_nose_count_declared),
         cmocka_unit_test(test_SR_18_stuck_wheel_count_declared),
         cmocka_unit_test(test_SR_18_rolling_counts_not_declared),
