@@ -11,7 +11,7 @@ Only the text between the GENERATED ROWS markers is replaced."""
 import re
 import sys
 
-UNITS = [('_m3ps', 'm^3/s'), ('_per_rad', '1/rad'), ('_kgm2', 'kg m^2'), ('_kgpm3', 'kg/m^3'), ('_nspm', 'N s/m'),
+UNITS = [('_m3ps', 'm^3/s'), ('_paps', 'Pa/s'), ('_per_rad', '1/rad'), ('_kgm2', 'kg m^2'), ('_kgpm3', 'kg/m^3'), ('_nspm', 'N s/m'),
          ('_ns2pm2', 'N s^2/m^2'), ('_pasm3', 'Pa s/m^3'), ('_m2pm', 'm^2/m'), ('_mppa', 'm/Pa'),
          ('_nmppa', 'N m/Pa'), ('_npm', 'N/m'), ('_mps2', 'm/s^2'), ('_mps', 'm/s'),
          ('_radps', 'rad/s'), ('_m3', 'm^3'), ('_m2', 'm^2'), ('_kg', 'kg'), ('_pa', 'Pa'),

@@ -270,6 +270,10 @@ const key_desc_t scenario_keys[] = {
     KD("faults", "brake_leak_time_s", offsetof(scenario_file_t, sc.faults.brake_leak_time_s), "s", -1, 1000, "the brake line leaks to the return from this time; the fluid lost empties the reservoir, then the supply is lost (FM-31; < 0 = never)"),
     KD("faults", "pedal_b_stuck_time_s", offsetof(scenario_file_t, sc.faults.pedal_b_stuck_time_s), "s", -1, 1000, "pedal transducer B's ADC frozen at its last value from this time (FM-14; < 0 = never)"),
     KD("faults", "pedal_b_open_time_s", offsetof(scenario_file_t, sc.faults.pedal_b_open_time_s), "s", -1, 1000, "pedal transducer B open circuit from this time: reads 0 (FM-15; < 0 = never)"),
+    KD("faults", "pressure_offset_time_s", offsetof(scenario_file_t, sc.faults.pressure_offset_time_s), "s", -1, 1000, "pressure transducer reads pressure_offset_pa + pressure_drift_paps x (t - onset) off the true pressure from this time, before the ADC (FM-12; < 0 = never)"),
+    KD("faults", "abs_switch_stuck_armed_time_s", offsetof(scenario_file_t, sc.faults.abs_switch_stuck_armed_time_s), "s", -1, 1000, "antiskid switch discrete reads armed (1) from this time, whatever the crew selects (FM-22; < 0 = never)"),
+    KD("faults", "valve_dac_stuck_time_s", offsetof(scenario_file_t, sc.faults.valve_dac_stuck_time_s), "s", -1, 1000, "valve drive DAC output holds the count of the last period (or valve_dac_stuck_count) from this time, whatever the unit writes (FM-38; < 0 = never)"),
+    KD("faults", "fault_discretes_lost_time_s", offsetof(scenario_file_t, sc.faults.fault_discretes_lost_time_s), "s", -1, 1000, "the fault discretes read 0 at the aircraft from this time, whatever the unit drives (FM-41; < 0 = never)"),
     KI("faults", "fault_seed", offsetof(scenario_file_t, sc.fault_params.fault_seed), "-", 0, 999999999, "seed of the random fault models (dropout gaps, spurious pulses)"),
     KD("faults", "main_sensor_dropout_s", offsetof(scenario_file_t, sc.fault_params.main_sensor_dropout_s), "s", 1e-5, 1, "length of one dropout of the main-wheel sensor signal"),
     KD("faults", "main_sensor_dropout_gap_s", offsetof(scenario_file_t, sc.fault_params.main_sensor_dropout_gap_s), "s", 1e-4, 100, "mean time with the signal present between two dropouts (exponentially distributed)"),
@@ -280,6 +284,9 @@ const key_desc_t scenario_keys[] = {
     KD("faults", "supply_reduced_pa", offsetof(scenario_file_t, sc.fault_params.supply_reduced_pa), "Pa", 0, 4e7, "supply pressure after the reduction (below [hydraulics] supply_pressure_pa)"),
     KD("faults", "brake_leak_flow_m3ps", offsetof(scenario_file_t, sc.fault_params.brake_leak_flow_m3ps), "m^3/s", 1e-7, 1e-2, "leak flow with the nominal supply pressure across the leak (orifice: flow ~ sqrt of the pressure)"),
     KD("faults", "brake_leak_fluid_m3", offsetof(scenario_file_t, sc.fault_params.brake_leak_fluid_m3), "m^3", 1e-5, 1, "fluid the system can lose through the leak before the pump runs dry"),
+    KD("faults", "pressure_offset_pa", offsetof(scenario_file_t, sc.fault_params.pressure_offset_pa), "Pa", -6.5e7, 6.5e7, "pressure transducer zero shift, signed (reading minus truth): -1.5 MPa, 6 % of the 25 MPa span, is a zero shifted by an over-pressure or a drifted bridge reference, reading low (the direction that lowers the skid-onset pressure) by more than the unit's 1 MPa disagreement tolerance"),
+    KD("faults", "pressure_drift_paps", offsetof(scenario_file_t, sc.fault_params.pressure_drift_paps), "Pa/s", -1e7, 1e7, "pressure transducer drift, signed, Pa per s since the onset, added to the offset (0: the default fault is a steady shift; -1e5 adds 1.5 MPa in 15 s)"),
+    KI("faults", "valve_dac_stuck_count", offsetof(scenario_file_t, sc.fault_params.valve_dac_stuck_count), "-", -1, 4095, "the count the stuck valve DAC holds: -1 = the count of the last period before the onset (a frozen output latch), 0..4095 a count of its own (a shorted bit pattern)"),
     /* END GENERATED ROWS */
 };
 

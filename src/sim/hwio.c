@@ -52,6 +52,22 @@ static uint16_t reading(uint16_t truth, uint16_t last, double dead_t, double stu
     return hwio_fault_active(stuck_t, t) ? last : truth;
 }
 
+/* What the pressure transducer puts on the ADC input: the brake pressure
+ * plus a shifted zero and a drift that grows from the onset (FM-12). The
+ * shift acts on the analog signal, so the ADC's rounding and its clamping
+ * to 0..1023 apply to it as to any pressure: a negative offset reads 0 while
+ * the brake holds less than the offset, a positive one reads above 0 at
+ * rest. */
+static double transducer_pa(const scenario_t *sc, double true_pa, double t_s)
+{
+    const double onset = sc->faults.pressure_offset_time_s;
+    if (!hwio_fault_active(onset, t_s)) {
+        return true_pa;
+    }
+    const sim_fault_params_t *fp = &sc->fault_params;
+    return true_pa + fp->pressure_offset_pa + fp->pressure_drift_paps * (t_s - onset);
+}
+
 void hwio_sample(hwio_state_t *h, const scenario_t *sc, const plant_state_t *s,
                  double main_stroke_m, double pedal_fraction, double t_s, abs_frame_t *out)
 {
@@ -70,7 +86,8 @@ void hwio_sample(hwio_state_t *h, const scenario_t *sc, const plant_state_t *s,
     out->brake_pressure_adc =
         hwio_fault_active(f->pressure_saturate_time_s, t_s)
             ? (uint16_t)ABS_ADC_MAX
-            : reading(hwio_adc10(s->brake_pressure_pa, sc->io.pressure_full_scale_pa),
+            : reading(hwio_adc10(transducer_pa(sc, s->brake_pressure_pa, t_s),
+                                 sc->io.pressure_full_scale_pa),
                       l->brake_pressure_adc, f->pressure_zero_time_s, f->pressure_stuck_time_s,
                       t_s);
     /* two transducers on the one pedal, each with a live zero; an open
@@ -90,8 +107,13 @@ void hwio_sample(hwio_state_t *h, const scenario_t *sc, const plant_state_t *s,
         wow = (uint8_t)(v < 2 ? 2 : (v > 255 ? 255 : v));
     }
     out->weight_on_wheels = wow;
+    /* a switch stuck armed (welded contacts, a shorted line) reads armed
+     * whatever the crew selects: their selection of off is lost (FM-22) */
     out->abs_switch =
-        (sc->io.abs_switch && !hwio_fault_active(f->abs_switch_off_time_s, t_s)) ? 1u : 0u;
+        (hwio_fault_active(f->abs_switch_stuck_armed_time_s, t_s) ||
+         (sc->io.abs_switch && !hwio_fault_active(f->abs_switch_off_time_s, t_s)))
+            ? 1u
+            : 0u;
     h->last = *out;
 }
 
@@ -99,6 +121,30 @@ double hwio_valve_command_pa(const scenario_t *sc, uint16_t dac)
 {
     unsigned d = dac > ABS_DAC_MAX ? ABS_DAC_MAX : dac;
     return (double)d / (double)ABS_DAC_MAX * sc->plant.hydraulics.supply_pressure_pa;
+}
+
+uint16_t hwio_valve_dac_out(const scenario_t *sc, uint16_t unit_dac, uint16_t last_dac,
+                            double t_s)
+{
+    if (!hwio_fault_active(sc->faults.valve_dac_stuck_time_s, t_s)) {
+        return unit_dac;
+    }
+    const int fixed = sc->fault_params.valve_dac_stuck_count;
+    if (fixed < 0) {
+        return last_dac;
+    }
+    return fixed > (int)ABS_DAC_MAX ? (uint16_t)ABS_DAC_MAX : (uint16_t)fixed;
+}
+
+void hwio_discretes_at_aircraft(const scenario_t *sc, double t_s, abs_output_t *out)
+{
+    const sim_faults_t *f = &sc->faults;
+    if (hwio_fault_active(f->inop_stuck_off_time_s, t_s)) {
+        out->antiskid_inop = 0u;
+    }
+    if (hwio_fault_active(f->fault_discretes_lost_time_s, t_s)) {
+        out->faults = 0u;
+    }
 }
 
 double hwio_valve_effective_pa(const scenario_t *sc, double command_pa, double last_pa,

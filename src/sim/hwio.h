@@ -41,6 +41,19 @@ void hwio_sample(hwio_state_t *h, const scenario_t *sc, const plant_state_t *s,
 /* Valve pressure command of a DAC count: d / 4095 * supply, Pa. */
 double hwio_valve_command_pa(const scenario_t *sc, uint16_t dac);
 
+/* The count the valve drive's DAC outputs at run time t_s: the unit's
+ * count, or from the onset of a stuck DAC (FM-38) last_dac (the output of
+ * the previous period) or the fixed valve_dac_stuck_count. This is the
+ * electrical level, before hwio_valve_command_pa and the valve's own faults. */
+uint16_t hwio_valve_dac_out(const scenario_t *sc, uint16_t unit_dac, uint16_t last_dac,
+                            double t_s);
+
+/* The unit's annunciation discretes as the aircraft reads them at run time
+ * t_s: the antiskid-inop line stuck off (FM-39) reads 0, lost fault
+ * discretes (FM-41) read 0. Everything downstream of the unit (the crew's
+ * annunciation, the trace, the run's record) sees these values. */
+void hwio_discretes_at_aircraft(const scenario_t *sc, double t_s, abs_output_t *out);
+
 /* The pressure the servo valve drives towards at run time t_s: the unit's
  * command, or what an injected valve fault (FM-24..26) makes of it;
  * last_pa is the valve's command of the previous period. */

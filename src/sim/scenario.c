@@ -45,6 +45,9 @@ void scenario_default(scenario_t *sc)
     sc->fault_params.supply_reduced_pa = 10.0e6;
     sc->fault_params.brake_leak_flow_m3ps = 2.0e-4;
     sc->fault_params.brake_leak_fluid_m3 = 0.002;
+    sc->fault_params.pressure_offset_pa = -1.5e6;
+    sc->fault_params.pressure_drift_paps = 0.0;
+    sc->fault_params.valve_dac_stuck_count = -1;
 
     abs_io_config_t io;
     (void)scenario_io_config(sc, &io); /* defaults always fit */

@@ -80,6 +80,10 @@ typedef struct sim_faults {
     double brake_leak_time_s;         /* the brake line leaks to the return from this time; the fluid lost empties the reservoir, then the supply is lost (FM-31; < 0 = never); default -1 */
     double pedal_b_stuck_time_s;      /* pedal transducer B's ADC frozen at its last value from this time (FM-14; < 0 = never); default -1 */
     double pedal_b_open_time_s;       /* pedal transducer B open circuit from this time: reads 0 (FM-15; < 0 = never); default -1 */
+    double pressure_offset_time_s;    /* pressure transducer reads pressure_offset_pa + pressure_drift_paps x (t - onset) off the true pressure from this time, before the ADC (FM-12; < 0 = never); default -1 */
+    double abs_switch_stuck_armed_time_s; /* antiskid switch discrete reads armed (1) from this time, whatever the crew selects (FM-22; < 0 = never); default -1 */
+    double valve_dac_stuck_time_s;    /* valve drive DAC output holds the count of the last period (or valve_dac_stuck_count) from this time, whatever the unit writes (FM-38; < 0 = never); default -1 */
+    double fault_discretes_lost_time_s; /* the fault discretes read 0 at the aircraft from this time, whatever the unit drives (FM-41; < 0 = never); default -1 */
 } sim_faults_t;
 
 /* Magnitudes, durations and the seed of the fault models of sim_faults_t
@@ -98,6 +102,9 @@ typedef struct sim_fault_params {
     double supply_reduced_pa;         /* supply pressure after the reduction (below [hydraulics] supply_pressure_pa); default 1e7; range 0..4e7 */
     double brake_leak_flow_m3ps;      /* leak flow with the nominal supply pressure across the leak (orifice: flow ~ sqrt of the pressure); default 2e-4; range 1e-7..1e-2 */
     double brake_leak_fluid_m3;       /* fluid the system can lose through the leak before the pump runs dry; default 0.002; range 1e-5..1 */
+    double pressure_offset_pa;        /* pressure transducer zero shift, signed (reading minus truth): -1.5 MPa, 6 % of the 25 MPa span, is a zero shifted by an over-pressure or a drifted bridge reference, reading low (the direction that lowers the skid-onset pressure) by more than the unit's 1 MPa disagreement tolerance; default -1.5e6; range -6.5e7..6.5e7 */
+    double pressure_drift_paps;       /* pressure transducer drift, signed, Pa per s since the onset, added to the offset (0: the default fault is a steady shift; -1e5 adds 1.5 MPa in 15 s); default 0; range -1e7..1e7 */
+    int valve_dac_stuck_count;        /* the count the stuck valve DAC holds: -1 = the count of the last period before the onset (a frozen output latch), 0..4095 a count of its own (a shorted bit pattern); default -1; range -1..4095 */
 } sim_fault_params_t;
 
 /* Every field of sim_faults_t (fault_onset, the FMEA grid); the static
@@ -111,7 +118,9 @@ typedef struct sim_fault_params {
     X(unit_reset_time_s) X(inop_stuck_off_time_s) X(main_sensor_dropout_time_s)           \
     X(main_sensor_noise_time_s) X(nose_sensor_noise_time_s) X(pedal_open_time_s)           \
     X(wow_invalid_time_s) X(supply_loss_time_s) X(supply_reduced_time_s)                   \
-    X(brake_leak_time_s) X(pedal_b_stuck_time_s) X(pedal_b_open_time_s)
+    X(brake_leak_time_s) X(pedal_b_stuck_time_s) X(pedal_b_open_time_s)                   \
+    X(pressure_offset_time_s) X(abs_switch_stuck_armed_time_s) X(valve_dac_stuck_time_s)  \
+    X(fault_discretes_lost_time_s)
 
 /* One run. Fault and pedal times are run times (s since start) unless noted. */
 typedef struct scenario {

@@ -30,6 +30,7 @@ typedef struct sim_run_ctx {
     abs_output_t out;
     uint8_t wow;
     double pedal;
+    uint16_t dac_out;     /* the count the valve-drive DAC outputs (FM-38 holds it) */
     double valve_cmd_pa;  /* the valve's command, after the injected valve faults */
     double plant_cmd_pa;  /* what the valve can hold the brake at: after the hydraulic faults */
     hyd_fault_t hyd;
@@ -144,6 +145,9 @@ static int config_ok(const scenario_t *sc, char *why, size_t len)
          sc->faults.supply_reduced_time_s >= 0.0 ? sc->plant.hydraulics.supply_pressure_pa : 4e7},
         {"faults.brake_leak_flow_m3ps", fp->brake_leak_flow_m3ps, 1e-7, 1e-2},
         {"faults.brake_leak_fluid_m3", fp->brake_leak_fluid_m3, 1e-5, 1.0},
+        {"faults.pressure_offset_pa", fp->pressure_offset_pa, -6.5e7, 6.5e7},
+        {"faults.pressure_drift_paps", fp->pressure_drift_paps, -1e7, 1e7},
+        {"faults.valve_dac_stuck_count", (double)fp->valve_dac_stuck_count, -1.0, 4095.0},
     };
     for (size_t i = 0; i < sizeof r / sizeof r[0]; ++i) {
         range_check_t one = {r[i].v, r[i].lo, r[i].hi};
@@ -218,7 +222,7 @@ static void fill_row(const sim_run_ctx_t *c, sim_trace_row_t *r)
 /* The unit's decision for the coming period, with the injected unit and
  * valve faults: a missed period (the unit does not run: the valve keeps its
  * command and the next frame counts two periods of pulses), a reset, a
- * stuck valve, an annunciation discrete stuck off. */
+ * stuck valve or valve DAC, annunciation discretes stuck off or lost. */
 static int unit_period(sim_run_ctx_t *c, char *err, size_t len)
 {
     const scenario_t *sc = c->sc;
@@ -261,10 +265,11 @@ static int unit_period(sim_run_ctx_t *c, char *err, size_t len)
         c->out.valve_dac = hwio_pedal_to_dac(fr.pedal_adc);
         c->out.antiskid_inop = 1u;
     }
-    if (hwio_fault_active(f->inop_stuck_off_time_s, t)) {
-        c->out.antiskid_inop = 0u;
-    }
-    c->valve_cmd_pa = hwio_valve_effective_pa(sc, hwio_valve_command_pa(sc, c->out.valve_dac),
+    /* from here on the outputs are what the aircraft receives, so that the
+     * record of the run counts an annunciation only where the crew sees it */
+    hwio_discretes_at_aircraft(sc, t, &c->out);
+    c->dac_out = hwio_valve_dac_out(sc, c->out.valve_dac, c->dac_out, t);
+    c->valve_cmd_pa = hwio_valve_effective_pa(sc, hwio_valve_command_pa(sc, c->dac_out),
                                               c->valve_cmd_pa, t);
     note_annunciation(c, t);
     return SIM_OK;
