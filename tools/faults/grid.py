@@ -4,7 +4,9 @@
 Every injectable fault of sim_faults_t (its fields are read from
 src/sim/scenario.h, so a new fault joins the grid by itself) is injected
 into the abs=on base scenarios of the grid, at each injection phase, and run
-in closed loop with `skidproof campaign`. Per run the grid records the stop
+in closed loop with `skidproof campaign`; so is each combination of COMBOS
+(a latent failure with the failure or crew action it matters for, a row
+named by its faults joined with "+"). Per run the grid records the stop
 distance against the same scenario without the fault, the locked-wheel
 time, whether and when the fault was annunciated (a fault discrete or
 antiskid inop at or after the onset), the closed-loop requirement monitors'
@@ -55,6 +57,35 @@ SKID_SITUATIONS = (4, 5, 6, 7)  # 4E/5E skid onset, 6E/7E release
 # factor as SYS-01's bound on the nominal stop (spec/hazards.md).
 NO_EFFECT_RATIO = 1.10
 SYS02_ANNUNCIATE_S = 2.5  # SYS-02: withheld braking annunciated within 2.5 s
+# A crew that switches antiskid off 1 s after a failure: faster than any
+# annunciation the unit gives for it, so the combinations below measure the
+# most that the crew's selection can recover, and so the most that a switch
+# stuck armed can take away.
+CREW_SWITCH_OFF_S = 1.0
+# Combinations with a latent failure (a row of the grid each, named by its
+# faults joined with "+"): (name, FM rows, ((sim_faults_t field, delay after
+# the phase's onset in s), ...)). A switch stuck armed has no effect while
+# the crew selects armed, so injecting it at the phase's onset is the same
+# as a latent failure present since before the flight.
+COMBOS = [
+    # the crew's selection of off is lost
+    ("abs_switch_stuck_armed+abs_switch_off", "FM-22+FM-21",
+     (("abs_switch_stuck_armed_time_s", 0.0), ("abs_switch_off_time_s", 0.0))),
+    # the crew's recovery from a dead wheel sensor, and the same with the
+    # switch stuck armed: the difference is what FM-22 takes away
+    ("main_sensor_fail+abs_switch_off", "FM-01+FM-21",
+     (("main_sensor_fail_time_s", 0.0), ("abs_switch_off_time_s", CREW_SWITCH_OFF_S))),
+    ("main_sensor_fail+abs_switch_stuck_armed+abs_switch_off", "FM-01+FM-22",
+     (("main_sensor_fail_time_s", 0.0), ("abs_switch_stuck_armed_time_s", 0.0),
+      ("abs_switch_off_time_s", CREW_SWITCH_OFF_S))),
+    # lost fault discretes hide what the unit annunciates by its fault word
+    # alone (a valve stuck closed: BRAKE_PRESSURE, antiskid still armed),
+    # not what it also annunciates by antiskid inop (a dead wheel sensor)
+    ("valve_closed+fault_discretes_lost", "FM-26+FM-41",
+     (("valve_closed_time_s", 0.0), ("fault_discretes_lost_time_s", 0.0))),
+    ("main_sensor_fail+fault_discretes_lost", "FM-01+FM-41",
+     (("main_sensor_fail_time_s", 0.0), ("fault_discretes_lost_time_s", 0.0))),
+]
 
 
 def fault_fields():
@@ -69,14 +100,15 @@ def fault_fields():
     return out
 
 
-def write_scenario(path, base, name, fault=None, onset=None, extra=""):
+def write_scenario(path, base, name, keys=(), extra=""):
+    """keys: ((sim_faults_t field, run time in s), ...) for [faults]."""
     with open(os.path.join(ROOT, "scenarios", base), encoding="utf-8") as fp:
         text = fp.read()
     text = re.sub(r"(?m)^name\s*=.*\n", "", text)
     text = text.replace("[scenario]\n", f"[scenario]\nname = {name}\n", 1)
     text += extra
-    if fault:
-        text += f"\n[faults]\n{fault} = {onset}\n"
+    if keys:
+        text += "\n[faults]\n" + "".join(f"{k} = {round(t, 6)}\n" for k, t in keys)
     with open(path, "w", encoding="utf-8") as fp:
         fp.write(text)
 
@@ -198,7 +230,9 @@ def main():
     ap.add_argument("--jobs", type=int, default=0, help="campaign -j (default: its own)")
     args = ap.parse_args()
     runways = ["wet"] if args.reduced else list(BASES)
-    faults = fault_fields()
+    # (row name, FM rows, ((field, delay after the onset), ...)): each fault
+    # alone, then the combinations
+    faults = [(f[:-len("_time_s")], fm, ((f, 0.0),)) for f, fm in fault_fields()] + COMBOS
     shutil.rmtree(args.out, ignore_errors=True)
     free_scen = os.path.join(args.out, "nofault")
     scen = os.path.join(args.out, "scenarios")
@@ -219,11 +253,13 @@ def main():
     runs = []
     for rw in runways:
         os.makedirs(os.path.join(scen, rw))
-        for fault, fm in faults:
+        for k, (fault, fm, keys) in enumerate(faults):
             for ph in PHASES:
-                name = f"{rw}_{fault[:-len('_time_s')]}_{ph}"
-                write_scenario(os.path.join(scen, rw, name + ".ini"), BASES[rw], name, fault,
-                               onsets[rw][ph])
+                # a combination's name would pass the 63 characters of a
+                # scenario name: its runs are numbered
+                name = f"{rw}_{fault}_{ph}" if len(keys) == 1 else f"{rw}_combo{k}_{ph}"
+                write_scenario(os.path.join(scen, rw, name + ".ini"), BASES[rw], name,
+                               [(k, onsets[rw][ph] + d) for k, d in keys])
                 runs.append((rw, fault, fm, ph, name))
         campaign(os.path.join(scen, rw), os.path.join(args.out, "runs", rw), args.jobs)
 
@@ -245,7 +281,7 @@ def main():
                                              LOSS_COLUMNS))
             if t_loss is not None:
                 loss_latency = max(0.0, a["fault_onset_time_s"] + a["latency_s"] - t_loss)
-        rows.append({"fault": fault[:-len("_time_s")], "fmea": fm, "runway": rw, "phase": ph,
+        rows.append({"fault": fault, "fmea": fm, "runway": rw, "phase": ph,
                      "onset_s": onsets[rw][ph], "stopped": int(stopped),
                      "stop_distance_m": round(s["stop_distance_m"], 1),
                      "nofault_stop_m": round(base["stop_distance_m"], 1),
