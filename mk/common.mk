@@ -15,8 +15,9 @@ BASE_CPPFLAGS := -D_POSIX_C_SOURCE=200809L
 # Tests, fuzz harnesses and tools see every layer's headers.
 CPPFLAGS   += $(BASE_CPPFLAGS) $(addprefix -I,$(SRC_DIRS))
 CFLAGS     += $(CSTD) $(WARN) $(OPT)
-# GSL: the Monte-Carlo command's generator, distributions and statistics
-LDLIBS     += -linih -lnettle -lgsl -lgslcblas -lm
+# GSL: the Monte-Carlo command's generator, distributions and statistics;
+# NLopt: the worst-case search's optimisers (src/cli/search_opt.c only)
+LDLIBS     += -linih -lnettle -lgsl -lgslcblas -lnlopt -lm
 BOOTSTRAP  := tools/bootstrap.sh
 
 SRC_DIRS   := src/controller src/plant src/sim src/io

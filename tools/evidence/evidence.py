@@ -53,6 +53,7 @@ def configuration(root, cflags):
         ("cmocka", sh(["dpkg-query", "-W", "-f=${Version}", "libcmocka-dev"])),
         ("libinih", sh(["dpkg-query", "-W", "-f=${Version}", "libinih-dev"])),
         ("GSL", sh(["dpkg-query", "-W", "-f=${Version}", "libgsl-dev"])),
+        ("NLopt", sh(["dpkg-query", "-W", "-f=${Version}", "libnlopt-dev"])),
         ("lcov", sh(["lcov", "--version"])),
         ("gcovr", sh(["gcovr", "--version"])),
         ("gnuplot", sh(["gnuplot", "--version"])),
