@@ -40,6 +40,21 @@ unsigned cli_default_jobs(void);
  * (message printed). */
 int cli_take_jobs(const char *cmd, int argc, char **argv, int *i, unsigned *jobs);
 
+/* "skidproof CMD: " + fmt with arg + " (try --help)" on stderr; returns
+ * CLI_EXIT_USAGE. */
+int cli_usage(const char *cmd, const char *fmt, const char *arg);
+
+/* "--name V" or "--name=V" at argv[*i] of command cmd: 1 with *value set
+ * (*i advanced past a separate value), 0 not this option, -1 value
+ * missing (message printed). */
+int cli_take_value(const char *cmd, int argc, char **argv, int *i, const char *name,
+                   const char **value);
+
+/* text as a whole number in [0, max] into *out: 0 ok, -1 (message naming
+ * the option printed). */
+int cli_take_whole(const char *cmd, const char *name, const char *text, unsigned long max,
+                   unsigned long *out);
+
 /* snprintf into buf; on truncation the text ends in "..." so a cut
  * message is recognisable. */
 void cli_set_msg(char *buf, size_t len, const char *fmt, ...)

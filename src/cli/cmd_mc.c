@@ -18,43 +18,17 @@
 
 static int usage(const char *fmt, const char *arg)
 {
-    (void)fputs("skidproof mc: ", stderr);
-    (void)fprintf(stderr, fmt, arg);
-    (void)fputs(" (try --help)\n", stderr);
-    return CLI_EXIT_USAGE;
+    return cli_usage("mc", fmt, arg);
 }
 
-/* "--name V" or "--name=V" at argv[*i]: 1 with *value set, 0 not this
- * option, -1 value missing (message printed). */
 static int take_value(int argc, char **argv, int *i, const char *name, const char **value)
 {
-    size_t len = strlen(name);
-    const char *arg = argv[*i];
-    if (strncmp(arg, name, len) != 0 || (arg[len] != '\0' && arg[len] != '=')) {
-        return 0;
-    }
-    if (arg[len] == '=') {
-        *value = arg + len + 1;
-    } else if (*i + 1 < argc) {
-        *value = argv[++(*i)];
-    } else {
-        *value = "";
-    }
-    return **value != '\0' ? 1 : -usage("%s needs a value", name);
+    return cli_take_value("mc", argc, argv, i, name, value);
 }
 
-/* A whole number in [0, max]. */
 static int whole(const char *name, const char *text, unsigned long max, unsigned long *out)
 {
-    char *end = NULL;
-    unsigned long v = text[0] == '-' ? 0 : strtoul(text, &end, 10);
-    if (end == NULL || end == text || *end != '\0' || v > max) {
-        (void)fprintf(stderr, "skidproof mc: %s: value '%s': not a whole number in [0, %lu]\n",
-                      name, text, max);
-        return -1;
-    }
-    *out = v;
-    return 0;
+    return cli_take_whole("mc", name, text, max, out);
 }
 
 /* The numeric options; 1 consumed, 0 not one of them, -1 bad. */

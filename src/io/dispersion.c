@@ -206,21 +206,47 @@ static int check_range(const dispersion_entry_t *e, char *msg, size_t msg_len)
     return 0;
 }
 
+/* The next free entry, cleared; NULL (message in msg) when d is full. */
+static dispersion_entry_t *next_entry(dispersion_t *d, char *msg, size_t msg_len)
+{
+    if (d->count >= DISPERSION_MAX) {
+        (void)snprintf(msg, msg_len, "more than %d dispersed keys", DISPERSION_MAX);
+        return NULL;
+    }
+    dispersion_entry_t *e = &d->e[d->count];
+    memset(e, 0, sizeof *e);
+    return e;
+}
+
 int dispersion_set(void *target, const char *name, const char *text, char *msg,
                    size_t msg_len)
 {
     dispersion_t *d = target;
-    if (d->count >= DISPERSION_MAX) {
-        (void)snprintf(msg, msg_len, "more than %d dispersed keys", DISPERSION_MAX);
-        return 2;
-    }
-    dispersion_entry_t *e = &d->e[d->count];
-    memset(e, 0, sizeof *e);
-    if (find_key(d, name, e, msg, msg_len) != 0 || parse_call(text, e, msg, msg_len) != 0
-        || check_shape(e, msg, msg_len) != 0 || check_range(e, msg, msg_len) != 0) {
+    dispersion_entry_t *e = next_entry(d, msg, msg_len);
+    if (e == NULL || find_key(d, name, e, msg, msg_len) != 0
+        || parse_call(text, e, msg, msg_len) != 0 || check_shape(e, msg, msg_len) != 0
+        || check_range(e, msg, msg_len) != 0) {
         return 2;
     }
     d->count++; /* a repeated line is refused by the loader (duplicate key) */
+    return 0;
+}
+
+int dispersion_add_range(dispersion_t *d, const char *name, double lo, double hi, char *msg,
+                         size_t msg_len)
+{
+    dispersion_entry_t *e = next_entry(d, msg, msg_len);
+    if (e == NULL || find_key(d, name, e, msg, msg_len) != 0) {
+        return -1;
+    }
+    e->kind = DISP_UNIFORM;
+    e->arg[0] = lo;
+    e->arg[1] = hi;
+    e->n_args = 2;
+    if (check_shape(e, msg, msg_len) != 0 || check_range(e, msg, msg_len) != 0) {
+        return -1;
+    }
+    d->count++;
     return 0;
 }
 

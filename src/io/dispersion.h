@@ -66,6 +66,14 @@ void dispersion_init(dispersion_t *d, const key_desc_t *keys, size_t key_count);
 int dispersion_set(void *target, const char *name, const char *text, char *msg,
                    size_t msg_len);
 
+/* A box side rather than a distribution (the searched keys of
+ * `skidproof search`): the key "section.key" over [lo, hi], stored as
+ * uniform(lo, hi) with the same key lookup and range check as a
+ * [dispersion] line. 0 ok; -1 with the reason in msg ("uniform(lo, hi):
+ * need lo < hi ...", "argument 2 = ... outside the key's range ..."). */
+int dispersion_add_range(dispersion_t *d, const char *name, double lo, double hi, char *msg,
+                         size_t msg_len);
+
 /* "section.key" of entry e into buf (truncated to fit). */
 void dispersion_name(const dispersion_entry_t *e, char *buf, size_t len);
 

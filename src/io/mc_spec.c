@@ -39,8 +39,9 @@ int mc_spec_sample(const mc_spec_t *spec, const double *values, scenario_file_t 
     return scenario_file_check(spec->path, &spec->seen, out, err, err_len);
 }
 
-int mc_spec_write_sample(const mc_spec_t *spec, const double *values, size_t k, uint32_t seed,
-                         FILE *out, char *err, size_t err_len)
+int mc_spec_write_values(const mc_spec_t *spec, const double *values, const char *drop,
+                         const char *suffix, const char *note, FILE *out, char *err,
+                         size_t err_len)
 {
     ini_subst_t subs[DISPERSION_MAX + 1];
     char text[DISPERSION_MAX][64];
@@ -48,16 +49,25 @@ int mc_spec_write_sample(const mc_spec_t *spec, const double *values, size_t k, 
     size_t n = 0;
     for (size_t i = 0; i < spec->disp.count; i++) {
         const dispersion_entry_t *e = &spec->disp.e[i];
-        /* a drawn value lies in the key's range: %.17g or a whole number
-         * within +-1e9 always fits */
+        /* a value inside the key's range: %.17g or a whole number within
+         * +-1e9 always fits */
         (void)dispersion_format(e, values[i], text[i], sizeof text[i]);
         subs[n++] = (ini_subst_t){e->section, e->key, text[i]};
     }
-    int len = snprintf(name, sizeof name, "%s_sample_%zu", spec->base.name, k);
+    int len = snprintf(name, sizeof name, "%s%s", spec->base.name, suffix);
     if ((size_t)len < sizeof name) { /* else the base name is kept */
         subs[n++] = (ini_subst_t){"scenario", "name", name};
     }
+    return ini_rewrite(spec->path, out, drop, subs, n, note, err, err_len);
+}
+
+int mc_spec_write_sample(const mc_spec_t *spec, const double *values, size_t k, uint32_t seed,
+                         FILE *out, char *err, size_t err_len)
+{
+    char suffix[32];
     char note[96];
+    (void)snprintf(suffix, sizeof suffix, "_sample_%zu", k);
     (void)snprintf(note, sizeof note, "skidproof mc: sample %zu, seed %u", k, (unsigned)seed);
-    return ini_rewrite(spec->path, out, DISPERSION_SECTION, subs, n, note, err, err_len);
+    return mc_spec_write_values(spec, values, DISPERSION_SECTION, suffix, note, out, err,
+                                err_len);
 }

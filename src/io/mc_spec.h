@@ -41,4 +41,13 @@ int mc_spec_sample(const mc_spec_t *spec, const double *values, scenario_file_t 
 int mc_spec_write_sample(const mc_spec_t *spec, const double *values, size_t k, uint32_t seed,
                          FILE *out, char *err, size_t err_len);
 
+/* The general form of mc_spec_write_sample, for any spec that keeps a
+ * base and a dispersion_t of keys (the search spec too): spec's file
+ * without section drop, values[0..disp.count) in place, [scenario] name =
+ * <base name><suffix>, note on the changed lines. 0 ok; -1 with a
+ * message. */
+int mc_spec_write_values(const mc_spec_t *spec, const double *values, const char *drop,
+                         const char *suffix, const char *note, FILE *out, char *err,
+                         size_t err_len);
+
 #endif /* SKIDPROOF_MC_SPEC_H */
