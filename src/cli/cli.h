@@ -24,6 +24,7 @@ int cli_cmd_run(int argc, char **argv);
 int cli_cmd_campaign(int argc, char **argv);
 int cli_cmd_keys(int argc, char **argv);
 int cli_cmd_mc(int argc, char **argv);
+int cli_cmd_search(int argc, char **argv);
 int cli_cmd_unit(int argc, char **argv);
 void cli_print_help(void);
 

@@ -36,6 +36,14 @@ void cli_print_help(void)
         "    -j N, --progress | --quiet      as for campaign; results do not depend on N\n"
         "    --sample K                      sample K alone: DIR/sample_K/scenario.ini,\n"
         "                                    trace.csv, summary.json; its row on stdout\n"
+        "  search SPEC.ini --out DIR         worst-case search: NLopt minimises the\n"
+        "                                    [search] objective over its key ranges;\n"
+        "                                    write DIR/evals.csv (a row per evaluation),\n"
+        "                                    DIR/search.json and DIR/worst.ini (runnable)\n"
+        "    --evals N                       evaluations over all starts (default: the\n"
+        "                                    spec's max_evals)\n"
+        "    --seed S                        the optimisers' seed, 0..4294967295 (default 1)\n"
+        "    -j N                            starts at a time; results do not depend on N\n"
         "  keys                              print the scenario key reference (Markdown)\n"
         "  unit --listen unix:PATH|tcp:HOST:PORT\n"
         "                                    serve the controller as a unit of its own\n"
@@ -58,7 +66,8 @@ void cli_print_help(void)
         "  3  output error (cannot create or write under --out, or another\n"
         "     campaign holds its lock)\n"
         "  a campaign exits with the highest status of its scenarios; mc exits 1\n"
-        "  when a sample failed (its row says INVALID or SIM-FAIL; outputs written);\n"
+        "  when a sample failed (its row says INVALID or SIM-FAIL; outputs written),\n"
+        "  search likewise for an evaluation;\n"
         "  130 / 143 when stopped by SIGINT / SIGTERM.\n"
         "\n"
         "Scenario keys: docs/scenarios.md (or `skidproof keys`).\n",
@@ -129,6 +138,9 @@ int main(int argc, char **argv)
     }
     if (strcmp(cmd, "mc") == 0) {
         return cli_cmd_mc(argc - 1, argv + 1);
+    }
+    if (strcmp(cmd, "search") == 0) {
+        return cli_cmd_search(argc - 1, argv + 1);
     }
     if (strcmp(cmd, "unit") == 0) {
         return cli_cmd_unit(argc - 1, argv + 1);
