@@ -25,6 +25,7 @@
  * 1e-4th of a side, below any input resolution that matters. */
 #define SEARCH_LOCAL_STEP 0.1
 #define SEARCH_LOCAL_XTOL 1.0e-4
+#define SEARCH_MESSAGES_MAX 3 /* failed evaluations of a start reported on stderr */
 
 typedef struct start_ctx {
     const search_spec_t *spec;
@@ -36,13 +37,14 @@ typedef struct start_ctx {
     size_t phase_budget;   /* its share of the evaluations */
     size_t phase_evals;
     size_t evals;
+    size_t failures;
     double best_cost;
     double best_x[DISPERSION_MAX];
 } start_ctx_t;
 
 /* Simulate point x (a copy, integer keys rounded) as a Monte-Carlo sample
  * with those values would be. */
-static void evaluate(const start_ctx_t *c, const double *x, search_eval_t *e)
+static void evaluate(start_ctx_t *c, const double *x, search_eval_t *e)
 {
     static scenario_file_t f;
     static sim_summary_t s;
@@ -52,6 +54,14 @@ static void evaluate(const start_ctx_t *c, const double *x, search_eval_t *e)
         status = MC_SAMPLE_INVALID;
     } else if (sim_run(&f.sc, NULL, NULL, &s, msg, sizeof msg) != SIM_OK) {
         status = MC_SAMPLE_SIM_FAILED;
+    }
+    /* the rows of evals.csv say which points failed; the first few
+     * messages say why */
+    if (status != MC_SAMPLE_OK && c->failures++ < SEARCH_MESSAGES_MAX) {
+        (void)fprintf(stderr, "skidproof: search: start %zu, its evaluation %zu: %s: %s\n",
+                      c->start, c->evals, status == MC_SAMPLE_INVALID ? "values refused"
+                                                                       : "simulation failed",
+                      msg);
     }
     search_eval_fill(e, c->spec, c->start, c->phase, x, status, &s);
 }

@@ -42,7 +42,9 @@ static void write_worst(json_writer_t *w, const search_spec_t *spec, const searc
     json_key_double(w, "stop_distance_m", e->stop_distance_m);
     json_key_double(w, "locked_wheel_time_s", e->locked_wheel_time_s);
     json_key_double(w, "touchdown_time_s", e->touchdown_time_s);
-    json_key_string(w, "scenario", r->scenario);
+    if (r->scenario != NULL) { /* absent: no evaluation was simulated, no worst.ini */
+        json_key_string(w, "scenario", r->scenario);
+    }
     json_object_end(w);
 }
 

@@ -10,6 +10,8 @@
  *    other evaluations (the seed reaches NLopt);
  *  - locked_time is maximised: the worst is the largest locked time of
  *    evals.csv;
+ *  - points that break a relation are rows of their own, their reason is
+ *    on stderr, and with none simulated there is no worst.ini (status 1);
  *  - a bad spec is refused with file:line, bad options with status 2,
  *    a locked DIR with status 3.
  */
@@ -265,6 +267,34 @@ static void test_locked_time_is_maximised(void **state)
     free(json);
 }
 
+static void test_no_point_simulated(void **state)
+{
+    (void)state;
+    char spec[TEST_PATH_MAX];
+    char out[TEST_PATH_MAX];
+    char path[TEST_PATH_MAX];
+    out_dir("invalid", out);
+    /* a patch of mu 0.5 on runways of mu 0.1 to 0.2: never a low patch */
+    assert_int_equal(test_write_file(test_scratch_dir, "invalid.ini",
+                                     "[runway]\npatch_enabled = true\npatch_start_m = 300\n"
+                                     "patch_length_m = 100\npatch_mu_max = 0.5\n[search]\n"
+                                     "objective = stop_margin\nrunway_m = 900\nmax_evals = 4\n"
+                                     "runway.mu_max = 0.1, 0.2\n", spec, sizeof spec), 0);
+    test_expect_cli((const char *const[]){"search", spec, "--out", out, NULL}, 1,
+                    "invalid.ini:5: [runway] patch_mu_max: must be below mu_max");
+    char *csv = read_in(out, "evals.csv");
+    assert_non_null(strstr(csv, "\n3,0,local,"));
+    assert_non_null(strstr(csv, ",INVALID,,,,,\n"));
+    assert_null(strstr(csv, ",ok,"));
+    free(csv);
+    char *json = read_in(out, "search.json");
+    assert_non_null(strstr(json, "\"evaluations_failed\": 4"));
+    assert_null(strstr(json, "\"scenario\""));
+    free(json);
+    test_join_path(path, sizeof path, out, "worst.ini");
+    assert_false(test_exists(path));
+}
+
 static void test_bad_spec_and_options(void **state)
 {
     (void)state;
@@ -325,6 +355,7 @@ int main(void)
         cmocka_unit_test(test_worst_ini_reruns_to_the_same_margin),
         cmocka_unit_test(test_seed_and_jobs),
         cmocka_unit_test(test_locked_time_is_maximised),
+        cmocka_unit_test(test_no_point_simulated),
         cmocka_unit_test(test_bad_spec_and_options),
         cmocka_unit_test(test_locked_directory),
     };
