@@ -660,7 +660,7 @@ static uint16_t next_since_wow(uint8_t wow, uint16_t since)
  * brakes released (FM-36: 3 s withheld at 6-15 m/s). A declared wheel-sensor
  * failure (SR-15) ends the wait: the failed sensor cannot show a spin-up,
  * and waiting would only withhold the crew's manual braking (FM-01: 3 s
- * after touchdown; after a warm restart with the failure kept, SR-22, the
+ * after touchdown; after a warm restart that kept the failure, the
  * whole timeout again). */
 /*@ requires wow <= 1 && spun_up <= 1 && nose_rolling <= 1 && wheel_failed <= 1;
     requires 0 <= wheel <= ABS_SPEED_MAX && 0 <= ref <= ABS_SPEED_MAX;
