@@ -73,9 +73,15 @@ PROOF_controller_FLAGS := -cpp-extra-args="-Isrc/controller -Ispec"
 # after the other; init before rest puts the two lanes within about 20 s.
 # (Before that rule, state took 200 s and init after state was the better
 # order: 400 s against 505 s.)
-PROOF_controller_PARTS := state stages init rest lemmas
+# "monitors" (pressure_monitor, 73 of the 830 goals of "rest") runs
+# after state, on state's lane (an order-only prerequisite below: make -j2
+# otherwise gave that lane's slot to lemmas): with SR-17's frozen reading
+# and SR-22 the lanes were state + lemmas 365 s against stages + init +
+# rest 440 s.
+PROOF_controller_PARTS := state stages init rest monitors lemmas
 PROOF_controller_NOLET := decide_command decide_mode validate_inputs decide_recovery
 PROOF_controller_STATE := store_state abs_step measure_speeds nose_monitor
+PROOF_controller_MONITORS := pressure_monitor
 PROOF_controller_INIT  := abs_init check_params derive_constants reset_dynamic \
                           check_io speed_params_ok check_thresholds in_range_u32 max_pulses \
                           speed_scale_q8 rate_q8 decel_k press_scale scaling_fits quant_fits \
@@ -85,8 +91,10 @@ PROOF_controller_INIT  := abs_init check_params derive_constants reset_dynamic \
 PROOF_controller_stages_FLAGS := -wp-fct $(call comma_list,$(PROOF_controller_NOLET)) -wp-no-let
 PROOF_controller_state_FLAGS  := -wp-fct $(call comma_list,$(PROOF_controller_STATE))
 PROOF_controller_init_FLAGS   := -wp-fct $(call comma_list,$(PROOF_controller_INIT))
+PROOF_controller_monitors_FLAGS := -wp-fct $(call comma_list,$(PROOF_controller_MONITORS))
 PROOF_controller_rest_FLAGS   := -wp-skip-fct $(call comma_list,$(PROOF_controller_NOLET) \
-                                 $(PROOF_controller_STATE) $(PROOF_controller_INIT))
+                                 $(PROOF_controller_STATE) $(PROOF_controller_INIT) \
+                                 $(PROOF_controller_MONITORS))
 # a function selection (-wp-fct or -wp-skip-fct) leaves the lemmas out
 PROOF_controller_lemmas_FLAGS := -wp-prop=@lemma
 
@@ -161,6 +169,8 @@ proof-replay-$(1): $(addprefix proof-replay-$(1)-,$(PROOF_$(1)_PARTS))
 	$$(call proof_merge,$(1),offline)
 endef
 $(foreach m,$(PROOF_SPLIT_MODULES),$(eval $(call proof_split_rules,$(m))))
+proof-controller-monitors: | proof-controller-state
+proof-replay-controller-monitors: | proof-replay-controller-state
 
 .PHONY: proof proof-replay $(addprefix proof-,$(PROOF_MODULES)) $(addprefix proof-replay-,$(PROOF_MODULES))
 proof: $(addprefix proof-,$(PROOF_MODULES))
