@@ -142,6 +142,12 @@ void hwio_discretes_at_aircraft(const scenario_t *sc, double t_s, abs_output_t *
     if (hwio_fault_active(f->inop_stuck_off_time_s, t_s)) {
         out->antiskid_inop = 0u;
     }
+    /* a line shorted to its active level; stuck off wins when both are
+     * injected (an open driver cannot also be shorted) */
+    if (hwio_fault_active(f->inop_stuck_on_time_s, t_s) &&
+        !hwio_fault_active(f->inop_stuck_off_time_s, t_s)) {
+        out->antiskid_inop = 1u;
+    }
     if (hwio_fault_active(f->fault_discretes_lost_time_s, t_s)) {
         out->faults = 0u;
     }

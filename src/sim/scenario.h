@@ -84,6 +84,7 @@ typedef struct sim_faults {
     double abs_switch_stuck_armed_time_s; /* antiskid switch discrete reads armed (1) from this time, whatever the crew selects (FM-22; < 0 = never); default -1 */
     double valve_dac_stuck_time_s;    /* valve drive DAC output holds the count of the last period (or valve_dac_stuck_count) from this time, whatever the unit writes (FM-38; < 0 = never); default -1 */
     double fault_discretes_lost_time_s; /* the fault discretes read 0 at the aircraft from this time, whatever the unit drives (FM-41; < 0 = never); default -1 */
+    double inop_stuck_on_time_s;      /* the antiskid-inop annunciation reads on from this time, whatever the unit drives (FM-40: a false annunciation; < 0 = never); default -1 */
 } sim_faults_t;
 
 /* Magnitudes, durations and the seed of the fault models of sim_faults_t
@@ -121,7 +122,7 @@ typedef struct sim_fault_params {
     X(wow_invalid_time_s) X(supply_loss_time_s) X(supply_reduced_time_s)                   \
     X(brake_leak_time_s) X(pedal_b_stuck_time_s) X(pedal_b_open_time_s)                   \
     X(pressure_offset_time_s) X(abs_switch_stuck_armed_time_s) X(valve_dac_stuck_time_s)  \
-    X(fault_discretes_lost_time_s)
+    X(fault_discretes_lost_time_s) X(inop_stuck_on_time_s)
 
 /* One run. Fault and pedal times are run times (s since start) unless noted. */
 typedef struct scenario {

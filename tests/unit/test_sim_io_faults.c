@@ -153,6 +153,27 @@ static void test_discretes_at_aircraft(void **state)
     assert_int_equal(out.antiskid_inop, 0);
 }
 
+/* FM-40: the inop line reads on from its onset whatever the unit drives;
+ * stuck off (FM-39) wins when both are injected. */
+static void test_inop_stuck_on(void **state)
+{
+    (void)state;
+    static scenario_t sc;
+    scenario_default(&sc);
+    sc.faults.inop_stuck_on_time_s = 2.0;
+    abs_output_t out = {1000u, 10u, 0u, 0u};
+    hwio_discretes_at_aircraft(&sc, 1.998, &out);
+    assert_int_equal(out.antiskid_inop, 0);
+    hwio_discretes_at_aircraft(&sc, 2.0, &out);
+    assert_int_equal(out.antiskid_inop, 1);
+    assert_int_equal(out.faults, 0);
+    assert_int_equal(out.valve_dac, 1000);
+    out.antiskid_inop = 0u;
+    sc.faults.inop_stuck_off_time_s = 3.0;
+    hwio_discretes_at_aircraft(&sc, 3.0, &out);
+    assert_int_equal(out.antiskid_inop, 0);
+}
+
 /* The wet runway of the default campaign: the unit modulates below the
  * supply there, where a frozen command and a lost switch-off both show. */
 static void load_wet(scenario_t *sc)
@@ -311,6 +332,7 @@ int main(void)
         cmocka_unit_test(test_switch_stuck_armed_overrides_the_crew),
         cmocka_unit_test(test_valve_dac_stuck_holds_its_output),
         cmocka_unit_test(test_discretes_at_aircraft),
+        cmocka_unit_test(test_inop_stuck_on),
         cmocka_unit_test(test_pressure_offset_in_closed_loop_is_seen_by_the_unit),
         cmocka_unit_test(test_switch_stuck_armed_loses_the_crews_off),
         cmocka_unit_test(test_valve_dac_stuck_in_closed_loop),
