@@ -55,7 +55,10 @@ run: $(BIN)
 #   proof-replay-check     the WP proofs replayed offline from the cache, 100 % (mk/proof.mk)
 #   trace-selftest         the traceability check fails on a wrong row (mk/report.mk)
 #   trace-check            traceability resolved exactly (mk/report.mk)
+#   report-render-selftest the chromium render check fails on a broken page,
+#                          passes a good one; about 4 s (mk/report.mk)
 CHECK_TARGETS := lint layers-check coverage-gate mcdc-gate fuzz-replay faults-check faults-sweep \
-                 property-gate-selftest proof-replay-check trace-selftest trace-check
+                 property-gate-selftest proof-replay-check trace-selftest trace-check \
+                 report-render-selftest
 check: $(CHECK_TARGETS)
 	@echo "make check: all of [$(CHECK_TARGETS)] passed"

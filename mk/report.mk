@@ -1,7 +1,9 @@
 # mk/report.mk -- the certification-style evidence package.
 #   make report        regenerate reports/evidence/ (index.html, evidence.md, fig/)
 #   make report-check  the same, and fail on any traceability gap, unproved
-#                      goal or failed test
+#                      goal or failed test, or on a page that does not render
+#                      (raw Markdown table text, a missing figure) in chromium;
+#                      prints the page to report.pdf
 # Both re-run what the package is drawn from: tests (JUnit XML), proof
 # replay, coverage, the braking campaign (traces for the figures) and the
 # fault grid (its results table, build/faults/faults.md).
@@ -27,11 +29,23 @@ report: report-inputs
 	$(EVIDENCE)
 
 # every committed record must describe the current sources (make records),
-# and the mutation record must kill every non-equivalent mutant
+# and the mutation record must kill every non-equivalent mutant; last, the
+# page as a reader sees it (tools/evidence/render_check.py)
 report-check: report-inputs
 	$(EVIDENCE) --check
 	tools/records.py check
 	tools/mutants/staleness.py
+	$(MAKE) --no-print-directory report-render-check
+
+# The generated page rendered in Debian's headless chromium, offline: no raw
+# Markdown table text, every image loads, every <figure> has a caption; also
+# printed to report.pdf. On the page as it is (make report first); the
+# selftest feeds the checker a broken and a good page (two chromium runs).
+.PHONY: report-render-check report-render-selftest
+report-render-check: | $(BUILD)/.bootstrapped
+	python3 tools/evidence/render_check.py --pdf $(EVIDENCE_DIR)/report.pdf $(EVIDENCE_DIR)/index.html
+report-render-selftest: | $(BUILD)/.bootstrapped
+	@tools/evidence/render_check_selftest.sh
 
 # Exact traceability (tools/evidence/tracematrix.py): every name a
 # requirement row gives must resolve (functions, WP properties, tests) and
