@@ -70,7 +70,9 @@ def json_compact(obj):
 
 
 def md_table(header, rows):
-    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    # starts with a blank line: pandoc reads a pipe table straight after a
+    # paragraph line as more of the paragraph (render_check.py catches it)
+    out = ["", "| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     for r in rows:
         out.append("| " + " | ".join(str(c).replace("|", "\\|").replace("\n", " ") for c in r) + " |")
     return "\n".join(out)

@@ -58,8 +58,9 @@ window.addEventListener("load", function () {
 # `| a | b |` anywhere in a line. A rendered table's cells are separated by
 # tabs in innerText, so each tab-separated piece is tested on its own; only a
 # single cell whose own text holds three pipes would be flagged wrongly
-# (md_table escapes them; such a cell deserves a look anyway).
-RAW_TABLE = re.compile(r"\|\s*:?-{3,}:?\s*\||\|[^|]+\|[^|]+\|")
+# (md_table escapes them; such a cell deserves a look anyway). Pandoc's
+# smart punctuation renders a `---` rule row as em dashes, `|—|—|`.
+RAW_TABLE = re.compile(r"\|\s*:?[-\u2013\u2014]+:?\s*\||\|[^|]+\|[^|]+\|")
 
 
 def chromium_args(tmp):

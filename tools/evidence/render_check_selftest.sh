@@ -1,6 +1,6 @@
 #!/bin/bash
 # render_check_selftest.sh -- tools/evidence/render_check.py must fail on a
-# page with a raw Markdown table, a missing image, a file that is not an
+# page with a raw Markdown table (also with smart dashes), a missing image, a file that is not an
 # image and a figure without a caption, naming each; and pass on a good page
 # (a table, a captioned PNG figure, an inline PNG). Two chromium runs.
 set -u
@@ -31,6 +31,7 @@ cat > "$t/bad/index.html" <<'H'
 <p>text
 | a | b |
 |---|---|</p>
+<p>as pandoc's smart dashes render a rule row: |&mdash;|&mdash;|</p>
 <p><img src="fig/missing.png" alt="gone"> <img src="fig/text.png" alt="text"></p>
 <figure><img src="fig/a.png" alt=""></figure>
 </body></html>
@@ -49,6 +50,7 @@ run good
 expect 0 '0 problem(s)' good
 run bad
 expect 1 'raw Markdown table text (evidence.md:2,3): | a | b | |---|---|' bad
+expect 1 'raw Markdown table text: |—|—|' bad
 expect 1 "<img src='fig/missing.png'>: missing file" bad
 expect 1 "fig/text.png is neither a PNG nor an SVG" bad
 expect 1 "<figure> of 'fig/a.png' has no caption" bad
