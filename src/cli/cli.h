@@ -33,6 +33,11 @@ void cli_print_help(void);
  * is missing (message printed). */
 int cli_take_out_option(int argc, char **argv, int *i, const char **out_dir);
 
+/* Create and lock --out DIR and remove the temporaries a killed run left
+ * there: CLI_EXIT_OK, or CLI_EXIT_OUTPUT with the reason printed. The lock
+ * is held while *lock_fd stays open. */
+int cli_open_out(const char *dir, int *lock_fd);
+
 /* Worker processes by default: the online cores (at most the pool's limit). */
 unsigned cli_default_jobs(void);
 

@@ -126,20 +126,6 @@ static int parse_args(int argc, char **argv, mc_options_t *opt)
     return CLI_EXIT_OK;
 }
 
-/* Create and lock DIR, and remove what a killed mc left there. */
-static int open_out(const char *dir, int *lock_fd)
-{
-    char err[RUN_ERR_MAX];
-    size_t removed = 0;
-    size_t left = 0;
-    if (out_dir_make(dir, err, sizeof err) != 0 || out_dir_lock(dir, lock_fd, err, sizeof err) != 0
-        || out_sweep_temporaries(dir, &removed, &left, err, sizeof err) != 0) {
-        (void)fprintf(stderr, "skidproof: %s\n", err);
-        return CLI_EXIT_OUTPUT;
-    }
-    return CLI_EXIT_OK;
-}
-
 int cli_cmd_mc(int argc, char **argv)
 {
     for (int i = 1; i < argc; i++) {
@@ -168,7 +154,7 @@ int cli_cmd_mc(int argc, char **argv)
         return CLI_EXIT_SIM;
     }
     int lock_fd = -1;
-    status = open_out(opt.out_dir, &lock_fd);
+    status = cli_open_out(opt.out_dir, &lock_fd);
     if (status == CLI_EXIT_OK) {
         status = opt.sample >= 0 ? mc_run_sample(&spec, &opt, rng) : mc_run_all(&spec, &opt, rng);
     }

@@ -69,20 +69,6 @@ static int parse_args(int argc, char **argv, search_options_t *opt)
     return CLI_EXIT_OK;
 }
 
-/* Create and lock DIR, and remove what a killed search left there. */
-static int open_out(const char *dir, int *lock_fd)
-{
-    char err[RUN_ERR_MAX];
-    size_t removed = 0;
-    size_t left = 0;
-    if (out_dir_make(dir, err, sizeof err) != 0 || out_dir_lock(dir, lock_fd, err, sizeof err) != 0
-        || out_sweep_temporaries(dir, &removed, &left, err, sizeof err) != 0) {
-        (void)fprintf(stderr, "skidproof: %s\n", err);
-        return CLI_EXIT_OUTPUT;
-    }
-    return CLI_EXIT_OK;
-}
-
 int cli_cmd_search(int argc, char **argv)
 {
     for (int i = 1; i < argc; i++) {
@@ -112,7 +98,7 @@ int cli_cmd_search(int argc, char **argv)
         return cli_usage(CMD, "--evals: fewer evaluations than the spec's %s starts", starts);
     }
     int lock_fd = -1;
-    status = open_out(opt.out_dir, &lock_fd);
+    status = cli_open_out(opt.out_dir, &lock_fd);
     if (status == CLI_EXIT_OK) {
         status = search_run_all(&spec, &opt);
     }
