@@ -230,3 +230,25 @@ void test_expect_cli(const char *const *args, int status, const char *want)
     }
     free(err);
 }
+
+char *test_read_in(const char *dir, const char *name)
+{
+    char path[TEST_PATH_MAX];
+    test_join_path(path, sizeof path, dir, name);
+    char *text = test_read_file(path);
+    if (text == NULL) {
+        fail_msg("%s: cannot read", path);
+    }
+    return text;
+}
+
+double test_json_number(const char *from, const char *key)
+{
+    char want[96];
+    (void)snprintf(want, sizeof want, "\"%s\": ", key);
+    const char *p = strstr(from, want);
+    if (p == NULL) {
+        fail_msg("no %s in the JSON", key);
+    }
+    return strtod(p + strlen(want), NULL);
+}

@@ -48,6 +48,13 @@ const char *test_cli_binary(void);
 /* buf = dir "/" name; fails the test if it does not fit. */
 void test_join_path(char *buf, size_t len, const char *dir, const char *name);
 
+/* The whole of dir/name (caller frees); fails the test if it cannot be read. */
+char *test_read_in(const char *dir, const char *name);
+
+/* The number after the first "key": at or after from in a JSON text; fails
+ * the test if the key is not there. */
+double test_json_number(const char *from, const char *key);
+
 /* Runs the CLI with args (as test_run_cli, stdout discarded) and fails the
  * test unless it exits with status and, when want is not NULL, its stderr
  * contains want. */

@@ -78,17 +78,6 @@ static int mc(const char *spec, const char *out, const char *const *extra, const
     return test_run_cli(args, out_file, err);
 }
 
-static char *read_in(const char *dir, const char *name)
-{
-    char path[TEST_PATH_MAX];
-    test_join_path(path, sizeof path, dir, name);
-    char *text = test_read_file(path);
-    if (text == NULL) {
-        fail_msg("%s: cannot read", path);
-    }
-    return text;
-}
-
 /* Line k (0-based) of text into a heap string. */
 static char *line_of(const char *text, size_t k)
 {
@@ -135,18 +124,6 @@ static size_t column(const char *header, const char *name)
     }
 }
 
-/* The number after "key": inside the object that starts at obj. */
-static double json_number(const char *obj, const char *key)
-{
-    char want[96];
-    (void)snprintf(want, sizeof want, "\"%s\": ", key);
-    const char *p = strstr(obj, want);
-    if (p == NULL) {
-        fail_msg("no %s in stats.json", key);
-    }
-    return strtod(p + strlen(want), NULL);
-}
-
 static void test_parallel_equals_serial(void **state)
 {
     (void)state;
@@ -165,14 +142,14 @@ static void test_parallel_equals_serial(void **state)
     assert_int_equal(mc(g_spec, j2, two, NULL, NULL), 0);
     const char *files[] = {"samples.csv", "stats.json"};
     for (size_t i = 0; i < 2; i++) {
-        char *a = read_in(j1, files[i]);
-        char *b = read_in(j2, files[i]);
+        char *a = test_read_in(j1, files[i]);
+        char *b = test_read_in(j2, files[i]);
         assert_string_equal(a, b);
         free(a);
         free(b);
     }
     /* nine lines: the header and one row per sample, in index order */
-    char *csv = read_in(j1, "samples.csv");
+    char *csv = test_read_in(j1, "samples.csv");
     size_t lines = 0;
     for (const char *p = csv; *p != '\0'; p++) {
         lines += *p == '\n';
@@ -193,7 +170,7 @@ static void test_truncated_normal_column_stays_inside(void **state)
     (void)state;
     char out[TEST_PATH_MAX];
     test_join_path(out, sizeof out, test_scratch_dir, "j1");
-    char *csv = read_in(out, "samples.csv");
+    char *csv = test_read_in(out, "samples.csv");
     char *header = line_of(csv, 0);
     size_t mass = column(header, "airframe.mass_kg");
     size_t seed = column(header, "faults.fault_seed");
@@ -222,7 +199,7 @@ static void test_stats_fields(void **state)
     (void)state;
     char out[TEST_PATH_MAX];
     test_join_path(out, sizeof out, test_scratch_dir, "j1");
-    char *json = read_in(out, "stats.json");
+    char *json = test_read_in(out, "stats.json");
     const char *keys[] = {"\"samples\": 8,", "\"seed\": 3,", "\"generator\": \"gsl mt19937\"",
                           "\"seed_derivation\": ", "\"samples_ok\": 8,", "\"confidence\": ",
                           "\"runway_m\": 700,", "\"stop_beyond_runway\": {", "\"wheel_lock\": {",
@@ -251,10 +228,10 @@ static void test_stats_fields(void **state)
             }
         }
         assert_non_null(strstr(obj, "\"p50_ci\": {"));
-        double lo = json_number(obj, "min");
-        double hi = json_number(obj, "max");
-        double p50 = json_number(obj, "p50");
-        assert_true(json_number(obj, "n") == 8.0);
+        double lo = test_json_number(obj, "min");
+        double hi = test_json_number(obj, "max");
+        double p50 = test_json_number(obj, "p50");
+        assert_true(test_json_number(obj, "n") == 8.0);
         if (!(p50 >= lo && p50 <= hi)) {
             fail_msg("%s: p50 %g outside [%g, %g]", metrics[m], p50, lo, hi);
         }
@@ -276,7 +253,7 @@ static void test_one_sample_reproduces_its_row(void **state)
         fail_msg("mc --sample 5: status %d: %s", rc, err);
     }
     free(err);
-    char *csv = read_in(out, "samples.csv");
+    char *csv = test_read_in(out, "samples.csv");
     char *got = test_read_file(row_file);
     assert_non_null(got);
     char *want_header = line_of(csv, 0);
@@ -290,7 +267,7 @@ static void test_one_sample_reproduces_its_row(void **state)
     char dir[TEST_PATH_MAX];
     test_join_path(dir, sizeof dir, out, "sample_5");
     assert_int_equal(test_count_entries(dir), 3);
-    char *summary = read_in(dir, "summary.json");
+    char *summary = test_read_in(dir, "summary.json");
     const char *figures[] = {"stop_distance_m", "max_slip_after_spinup", "antiskid_efficiency"};
     for (size_t i = 0; i < 3; i++) {
         char value[64];
@@ -301,7 +278,7 @@ static void test_one_sample_reproduces_its_row(void **state)
             fail_msg("summary.json lacks %s", want);
         }
     }
-    char *trace = read_in(dir, "trace.csv");
+    char *trace = test_read_in(dir, "trace.csv");
     assert_true(strncmp(trace, "time_s", 6) == 0);
     free(trace);
 
@@ -315,7 +292,7 @@ static void test_one_sample_reproduces_its_row(void **state)
     char *again = test_read_file(run_out);
     assert_non_null(again);
     assert_string_equal(again, summary);
-    char *text = read_in(dir, "scenario.ini");
+    char *text = test_read_in(dir, "scenario.ini");
     assert_null(strstr(text, "[dispersion]"));
     assert_non_null(strstr(text, "; skidproof mc: sample 5, seed 3\n"));
     free(text);
@@ -371,7 +348,7 @@ static void test_failed_samples_are_rows(void **state)
     assert_non_null(strstr(err, "simulation failed"));
     assert_non_null(strstr(err, "more failed samples not shown (samples.csv, status)"));
     free(err);
-    char *csv = read_in(out, "samples.csv");
+    char *csv = test_read_in(out, "samples.csv");
     char *header = line_of(csv, 0);
     size_t status = column(header, "status");
     long invalid = -1;
@@ -387,7 +364,7 @@ static void test_failed_samples_are_rows(void **state)
         free(row);
     }
     assert_true(invalid >= 0 && failed >= 0 && ok > 0);
-    char *json = read_in(out, "stats.json");
+    char *json = test_read_in(out, "stats.json");
     assert_null(strstr(json, "\"samples_invalid\": 0,"));
     assert_null(strstr(json, "\"samples_sim_failed\": 0,"));
     free(json);

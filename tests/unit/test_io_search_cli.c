@@ -104,29 +104,6 @@ static void search_ok(const char *spec, const char *out, const char *const *extr
     free(err);
 }
 
-static char *read_in(const char *dir, const char *name)
-{
-    char path[TEST_PATH_MAX];
-    test_join_path(path, sizeof path, dir, name);
-    char *text = test_read_file(path);
-    if (text == NULL) {
-        fail_msg("%s: cannot read", path);
-    }
-    return text;
-}
-
-/* The number after "key": at or after from. */
-static double json_number(const char *from, const char *key)
-{
-    char want[96];
-    (void)snprintf(want, sizeof want, "\"%s\": ", key);
-    const char *p = strstr(from, want);
-    if (p == NULL) {
-        fail_msg("no %s in the JSON", key);
-    }
-    return strtod(p + strlen(want), NULL);
-}
-
 /* The worst object of search.json. */
 static const char *worst_of(const char *json)
 {
@@ -152,18 +129,18 @@ static void test_worst_mu_is_at_the_lower_bound(void **state)
     char out[TEST_PATH_MAX];
     out_dir("mu", out);
     search_ok(g_mu, out, (const char *const[]){"--seed", "4", NULL});
-    char *json = read_in(out, "search.json");
+    char *json = test_read_in(out, "search.json");
     const char *w = worst_of(json);
-    double mu = json_number(w, "runway.mu_max");
-    double margin = json_number(w, "objective");
+    double mu = test_json_number(w, "runway.mu_max");
+    double margin = test_json_number(w, "objective");
     /* the bound itself or within a thousandth of the range of it */
     if (!(mu >= MU_LO && mu <= MU_LO + 1e-3 * (MU_HI - MU_LO))) {
         fail_msg("worst mu_max %.17g, expected at the lower bound %.17g", mu, MU_LO);
     }
-    assert_int_equal((long)json_number(json, "evaluations"), 16);
+    assert_int_equal((long)test_json_number(json, "evaluations"), 16);
     /* no evaluation of evals.csv has a smaller margin, and the ones at
      * the upper part of the range have larger ones */
-    char *csv = read_in(out, "evals.csv");
+    char *csv = test_read_in(out, "evals.csv");
     size_t rows = 0;
     for (const char *p = strchr(csv, '\n') + 1; *p != '\0'; p = strchr(p, '\n') + 1) {
         double row_mu = csv_number(p, 3);
@@ -192,16 +169,16 @@ static void test_worst_ini_reruns_to_the_same_margin(void **state)
     assert_int_equal(test_run_cli(run, summary_path, NULL), 0);
     char *summary = test_read_file(summary_path);
     assert_non_null(summary);
-    char *json = read_in(out, "search.json");
+    char *json = test_read_in(out, "search.json");
     const char *w = worst_of(json);
-    double stop_m = json_number(summary, "stop_distance_m");
-    assert_true(stop_m == json_number(w, "stop_distance_m"));
-    assert_true(700.0 - stop_m == json_number(w, "objective"));
+    double stop_m = test_json_number(summary, "stop_distance_m");
+    assert_true(stop_m == test_json_number(w, "stop_distance_m"));
+    assert_true(700.0 - stop_m == test_json_number(w, "objective"));
     /* the worst value is in the file, which has no [search] left */
-    char *text = read_in(out, "worst.ini");
+    char *text = test_read_in(out, "worst.ini");
     assert_null(strstr(text, "[search]"));
     char line[96];
-    (void)snprintf(line, sizeof line, "mu_max = %.17g\n", json_number(w, "runway.mu_max"));
+    (void)snprintf(line, sizeof line, "mu_max = %.17g\n", test_json_number(w, "runway.mu_max"));
     assert_non_null(strstr(text, line));
     assert_non_null(strstr(summary, "\"scenario\": \"search_mu_worst\""));
     free(text);
@@ -223,14 +200,14 @@ static void test_seed_and_jobs(void **state)
     search_ok(g_two, c, (const char *const[]){"--seed", "8", "-j", "2", NULL});
     const char *files[] = {"evals.csv", "search.json", "worst.ini"};
     for (size_t i = 0; i < 3; i++) {
-        char *x = read_in(a, files[i]);
-        char *y = read_in(b, files[i]);
+        char *x = test_read_in(a, files[i]);
+        char *y = test_read_in(b, files[i]);
         assert_string_equal(x, y);
         free(x);
         free(y);
     }
-    char *x = read_in(a, "evals.csv");
-    char *z = read_in(c, "evals.csv");
+    char *x = test_read_in(a, "evals.csv");
+    char *z = test_read_in(c, "evals.csv");
     assert_string_not_equal(x, z);
     /* 12 over two starts, each its own block of rows */
     size_t lines = 0;
@@ -249,10 +226,10 @@ static void test_locked_time_is_maximised(void **state)
     char out[TEST_PATH_MAX];
     out_dir("locked", out);
     search_ok(g_locked, out, NULL);
-    char *json = read_in(out, "search.json");
+    char *json = test_read_in(out, "search.json");
     assert_non_null(strstr(json, "\"worst_is\": \"largest\""));
-    double worst = json_number(worst_of(json), "objective");
-    char *csv = read_in(out, "evals.csv");
+    double worst = test_json_number(worst_of(json), "objective");
+    char *csv = test_read_in(out, "evals.csv");
     double max = -1.0;
     double min = INFINITY;
     for (const char *p = strchr(csv, '\n') + 1; *p != '\0'; p = strchr(p, '\n') + 1) {
@@ -282,12 +259,12 @@ static void test_no_point_simulated(void **state)
                                      "runway.mu_max = 0.1, 0.2\n", spec, sizeof spec), 0);
     test_expect_cli((const char *const[]){"search", spec, "--out", out, NULL}, 1,
                     "invalid.ini:5: [runway] patch_mu_max: must be below mu_max");
-    char *csv = read_in(out, "evals.csv");
+    char *csv = test_read_in(out, "evals.csv");
     assert_non_null(strstr(csv, "\n3,0,local,"));
     assert_non_null(strstr(csv, ",INVALID,,,,,\n"));
     assert_null(strstr(csv, ",ok,"));
     free(csv);
-    char *json = read_in(out, "search.json");
+    char *json = test_read_in(out, "search.json");
     assert_non_null(strstr(json, "\"evaluations_failed\": 4"));
     assert_null(strstr(json, "\"scenario\""));
     free(json);
