@@ -41,7 +41,7 @@ PROOF_MODULES += controller
 # stages (abs_step.c) and the defaults
 # (abs_params.c: they satisfy the ranges, SR_11_defaults_in_range).
 PROOF_controller_SRCS  := src/controller/abs_law.c src/controller/abs_init.c src/controller/abs_step.c \
-                          src/controller/abs_restart.c \
+                          src/controller/abs_restart.c src/controller/abs_exec.c \
                           src/controller/abs_params.c
 PROOF_controller_FLAGS := -cpp-extra-args="-Isrc/controller -Ispec"
 # Parts: Frama-C runs that `make -j2` puts on both cores. WP's simplifier

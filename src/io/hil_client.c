@@ -98,8 +98,8 @@ static int client_reset(void *ctx, uint32_t period, char *err, size_t len)
     return check_config(c, &rep, "RESET", err, len);
 }
 
-static int client_step(void *ctx, uint32_t period, const abs_frame_t *in, abs_output_t *out,
-                       sim_unit_view_t *view, char *err, size_t len)
+static int client_step(void *ctx, uint32_t period, const abs_frame_t *in, const abs_exec_in_t *x,
+                       abs_output_t *out, sim_unit_view_t *view, char *err, size_t len)
 {
     hil_client_t *c = ctx;
     hil_msg_t req, rep;
@@ -107,6 +107,7 @@ static int client_step(void *ctx, uint32_t period, const abs_frame_t *in, abs_ou
     req.type = HIL_MSG_FRAME;
     req.period = period;
     req.frame = *in;
+    req.exec = *x;
     if (exchange(c, &req, HIL_MSG_OUTPUT, &rep, "FRAME", err, len) != 0) {
         return -1;
     }

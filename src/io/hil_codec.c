@@ -231,6 +231,9 @@ int hil_decode(const uint8_t *b, size_t len, hil_msg_t *m)
         d.frame.weight_on_wheels = b[p + 8];
         d.frame.abs_switch = b[p + 9];
         d.frame.pedal_b_adc = get16(b, p + 10);
+        d.exec.elapsed_us = get16(b, p + 12);
+        d.exec.inop_readback = b[p + 14];
+        d.exec.faults_readback = b[p + 15];
         break;
     case HIL_MSG_OUTPUT:
         d.out.valve_dac = get16(b, p);
@@ -291,6 +294,9 @@ size_t hil_encode(const hil_msg_t *m, uint8_t *b, size_t cap)
         b[p + 8] = m->frame.weight_on_wheels;
         b[p + 9] = m->frame.abs_switch;
         put16(b, p + 10, m->frame.pedal_b_adc);
+        put16(b, p + 12, m->exec.elapsed_us);
+        b[p + 14] = m->exec.inop_readback;
+        b[p + 15] = m->exec.faults_readback;
         break;
     case HIL_MSG_OUTPUT:
         put16(b, p, m->out.valve_dac);

@@ -25,7 +25,7 @@
 
 #define HIL_MAGIC0 0x53u /* 'S' */
 #define HIL_MAGIC1 0x4Bu /* 'K' */
-#define HIL_VERSION 2u
+#define HIL_VERSION 3u
 #define HIL_HEADER_SIZE 14u
 #define HIL_CRC_SIZE 4u
 #define HIL_MAX_PAYLOAD 20u /* the largest payload of any type (OUTPUT) */
@@ -44,7 +44,7 @@
 
 #define HIL_LEN_HELLO 14u
 #define HIL_LEN_CONFIG 8u
-#define HIL_LEN_FRAME 12u
+#define HIL_LEN_FRAME 16u
 #define HIL_LEN_OUTPUT 20u
 #define HIL_LEN_RESET 0u
 #define HIL_LEN_ERROR 2u
@@ -94,6 +94,7 @@ typedef struct hil_msg {
     abs_io_config_t io;   /* HELLO */
     hil_config_t config;  /* CONFIG */
     abs_frame_t frame;    /* FRAME */
+    abs_exec_in_t exec;   /* FRAME: the executive's inputs (SR-23, SR-25) */
     abs_output_t out;     /* OUTPUT */
     hil_view_t view;      /* OUTPUT */
     uint16_t error_code;  /* ERROR: the HIL_ERR_* the unit saw */
@@ -159,7 +160,9 @@ int hil_header_check(const uint8_t *b, size_t len, size_t *frame_size);
               m->frame.wheel_pulses == \old(hil_le16(b, 18)) &&
               m->frame.nose_pulses == \old(hil_le16(b, 20)) &&
               m->frame.weight_on_wheels == \old(b[22]) && m->frame.abs_switch == \old(b[23]) &&
-              m->frame.pedal_b_adc == \old(hil_le16(b, 24));
+              m->frame.pedal_b_adc == \old(hil_le16(b, 24)) &&
+              m->exec.elapsed_us == \old(hil_le16(b, 26)) &&
+              m->exec.inop_readback == \old(b[28]) && m->exec.faults_readback == \old(b[29]);
     ensures \result == HIL_OK && m->type == HIL_MSG_OUTPUT ==>
               m->out.valve_dac == \old(hil_le16(b, 14)) && m->out.situation == \old(b[16]) &&
               m->out.faults == \old(b[17]) && m->out.antiskid_inop == \old(b[18]) &&

@@ -5,6 +5,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "abs_exec.h"
 #include "abs_unit.h"
 #include "hil_codec.h"
 #include "hil_params_id.h"
@@ -22,6 +23,7 @@ typedef struct unit_session {
     abs_params_t p;
     abs_state_t s;
     abs_retained_t kept; /* the latched failures a RESET keeps (SR-22) */
+    abs_exec_t e;        /* the unit's executive (SR-23..SR-25) */
     int ready;         /* abs_init accepted the configuration */
     uint32_t next_seq; /* sequence number the next request must carry */
 } unit_session_t;
@@ -44,6 +46,9 @@ static void configure(unit_session_t *u, const hil_msg_t *req, hil_msg_t *rep, i
     int rc = warm ? abs_restart(&u->s, &u->p, &u->kept) : abs_init(&u->s, &u->p);
     abs_retain(&u->s, &u->kept);
     u->ready = rc == ABS_PARAM_OK;
+    if (u->ready) {
+        abs_exec_init(&u->e, &u->p);
+    }
     rep->type = HIL_MSG_CONFIG;
     rep->config.init_rc = (uint16_t)rc;
     rep->config.param_count = hil_param_count();
@@ -75,7 +80,7 @@ static int answer(unit_session_t *u, const abs_params_t *base, const hil_msg_t *
         if (!u->ready) {
             return HIL_ERR_UNEXPECTED; /* no accepted HELLO yet */
         }
-        abs_step(&u->s, &u->p, &req->frame, &rep->out);
+        abs_exec_step(&u->e, &u->s, &u->p, &req->frame, &req->exec, &rep->out);
         abs_retain(&u->s, &u->kept);
         rep->type = HIL_MSG_OUTPUT;
         rep->view.decel_mmps2 = u->s.decel_mmps2;

@@ -275,6 +275,8 @@ const key_desc_t scenario_keys[] = {
     KD("faults", "valve_dac_stuck_time_s", offsetof(scenario_file_t, sc.faults.valve_dac_stuck_time_s), "s", -1, 1000, "valve drive DAC output holds the count of the last period (or valve_dac_stuck_count) from this time, whatever the unit writes (FM-38; < 0 = never)"),
     KD("faults", "fault_discretes_lost_time_s", offsetof(scenario_file_t, sc.faults.fault_discretes_lost_time_s), "s", -1, 1000, "the fault discretes read 0 at the aircraft from this time, whatever the unit drives (FM-41; < 0 = never)"),
     KD("faults", "inop_stuck_on_time_s", offsetof(scenario_file_t, sc.faults.inop_stuck_on_time_s), "s", -1, 1000, "the antiskid-inop annunciation reads on from this time, whatever the unit drives (FM-40: a false annunciation; < 0 = never)"),
+    KD("faults", "param_corrupt_time_s", offsetof(scenario_file_t, sc.faults.param_corrupt_time_s), "s", -1, 1000, "one field of the unit's parameter memory (RAM) is corrupted at the first control period at or after this time: param_corrupt_row's field XOR param_corrupt_xor (FM-37; < 0 = never)"),
+    KD("faults", "fault_discretes_stuck_time_s", offsetof(scenario_file_t, sc.faults.fault_discretes_stuck_time_s), "s", -1, 1000, "the fault discretes read fault_discretes_stuck_value at the aircraft from this time, whatever the unit drives (FM-41 stuck; < 0 = never)"),
     KI("faults", "fault_seed", offsetof(scenario_file_t, sc.fault_params.fault_seed), "-", 0, 999999999, "seed of the random fault models (dropout gaps, spurious pulses)"),
     KD("faults", "main_sensor_dropout_s", offsetof(scenario_file_t, sc.fault_params.main_sensor_dropout_s), "s", 1e-5, 1, "length of one dropout of the main-wheel sensor signal"),
     KD("faults", "main_sensor_dropout_gap_s", offsetof(scenario_file_t, sc.fault_params.main_sensor_dropout_gap_s), "s", 1e-4, 100, "mean time with the signal present between two dropouts (exponentially distributed)"),
@@ -289,6 +291,10 @@ const key_desc_t scenario_keys[] = {
     KD("faults", "pressure_offset_pa", offsetof(scenario_file_t, sc.fault_params.pressure_offset_pa), "Pa", -6.5e7, 6.5e7, "pressure transducer zero shift, signed (reading minus truth): -1.5 MPa, 6 % of the 25 MPa span, is a zero shifted by an over-pressure or a drifted bridge reference, reading low (the direction that lowers the skid-onset pressure) by more than the unit's 1 MPa disagreement tolerance"),
     KD("faults", "pressure_drift_paps", offsetof(scenario_file_t, sc.fault_params.pressure_drift_paps), "Pa/s", -1e7, 1e7, "pressure transducer drift, signed, Pa per s since the onset, added to the offset (0: the default fault is a steady shift; -1e5 adds 1.5 MPa in 15 s)"),
     KI("faults", "valve_dac_stuck_count", offsetof(scenario_file_t, sc.fault_params.valve_dac_stuck_count), "-", -1, 4095, "the count the stuck valve DAC holds: -1 = the count of the last period before the onset (a frozen output latch), 0..4095 a count of its own (a shorted bit pattern)"),
+    KD("faults", "missed_period_repeat_s", offsetof(scenario_file_t, sc.fault_params.missed_period_repeat_s), "s", 0, 100, "after the first missed period, the unit misses another one every this long (an overrunning task; 0 = the first only)"),
+    KI("faults", "param_corrupt_row", offsetof(scenario_file_t, sc.fault_params.param_corrupt_row), "-", 0, 37, "the corrupted parameter: its row in abs_param_table.h, 0-based (14 = decel_enter_mmps2; `skidproof keys` lists the [abs] keys in that order)"),
+    KI("faults", "param_corrupt_xor", offsetof(scenario_file_t, sc.fault_params.param_corrupt_xor), "-", 1, 65535, "the bits flipped in that field (16384 makes the default 40 m/s^2 decel_enter 56.4 m/s^2, inside the accepts)"),
+    KI("faults", "fault_discretes_stuck_value", offsetof(scenario_file_t, sc.fault_params.fault_discretes_stuck_value), "-", 0, 255, "the word the stuck fault discretes read (each bit one line)"),
     /* END GENERATED ROWS */
 };
 

@@ -151,6 +151,22 @@ void hwio_discretes_at_aircraft(const scenario_t *sc, double t_s, abs_output_t *
     if (hwio_fault_active(f->fault_discretes_lost_time_s, t_s)) {
         out->faults = 0u;
     }
+    /* lines shorted to a pattern; lost wins when both are injected (an
+     * open connector reads 0 whatever is shorted behind it) */
+    if (hwio_fault_active(f->fault_discretes_stuck_time_s, t_s) &&
+        !hwio_fault_active(f->fault_discretes_lost_time_s, t_s)) {
+        out->faults = (uint8_t)sc->fault_params.fault_discretes_stuck_value;
+    }
+}
+
+abs_exec_in_t hwio_exec_inputs(double elapsed_s, const abs_output_t *at_aircraft)
+{
+    abs_exec_in_t x;
+    const double us = floor(elapsed_s * 1e6 + 0.5);
+    x.elapsed_us = (us <= 0.0) ? 0u : (us >= 65535.0) ? 65535u : (uint16_t)us;
+    x.inop_readback = at_aircraft->antiskid_inop;
+    x.faults_readback = at_aircraft->faults;
+    return x;
 }
 
 double hwio_valve_effective_pa(const scenario_t *sc, double command_pa, double last_pa,

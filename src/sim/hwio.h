@@ -10,6 +10,7 @@
 #ifndef SKIDPROOF_HWIO_H
 #define SKIDPROOF_HWIO_H
 
+#include "abs_exec.h"
 #include "abs_frame.h"
 #include "plant.h"
 #include "scenario.h"
@@ -53,6 +54,12 @@ uint16_t hwio_valve_dac_out(const scenario_t *sc, uint16_t unit_dac, uint16_t la
  * discretes (FM-41) read 0. Everything downstream of the unit (the crew's
  * annunciation, the trace, the run's record) sees these values. */
 void hwio_discretes_at_aircraft(const scenario_t *sc, double t_s, abs_output_t *out);
+
+/* The unit executive's inputs (abs_exec.h, SR-23, SR-25): the sample timer
+ * of a frame sampled elapsed_s after the last one (us, rounded, saturating
+ * at 65535), and the read-back of the discretes the aircraft received in
+ * the last period (*at_aircraft, after hwio_discretes_at_aircraft). */
+abs_exec_in_t hwio_exec_inputs(double elapsed_s, const abs_output_t *at_aircraft);
 
 /* The pressure the servo valve drives towards at run time t_s: the unit's
  * command, or what an injected valve fault (FM-24..26) makes of it;

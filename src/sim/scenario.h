@@ -85,6 +85,8 @@ typedef struct sim_faults {
     double valve_dac_stuck_time_s;    /* valve drive DAC output holds the count of the last period (or valve_dac_stuck_count) from this time, whatever the unit writes (FM-38; < 0 = never); default -1 */
     double fault_discretes_lost_time_s; /* the fault discretes read 0 at the aircraft from this time, whatever the unit drives (FM-41; < 0 = never); default -1 */
     double inop_stuck_on_time_s;      /* the antiskid-inop annunciation reads on from this time, whatever the unit drives (FM-40: a false annunciation; < 0 = never); default -1 */
+    double param_corrupt_time_s;      /* one field of the unit's parameter memory (RAM) is corrupted at the first control period at or after this time: param_corrupt_row's field XOR param_corrupt_xor (FM-37; < 0 = never); default -1 */
+    double fault_discretes_stuck_time_s; /* the fault discretes read fault_discretes_stuck_value at the aircraft from this time, whatever the unit drives (FM-41 stuck; < 0 = never); default -1 */
 } sim_faults_t;
 
 /* Magnitudes, durations and the seed of the fault models of sim_faults_t
@@ -107,6 +109,10 @@ typedef struct sim_fault_params {
     double pressure_offset_pa;        /* pressure transducer zero shift, signed (reading minus truth): -1.5 MPa, 6 % of the 25 MPa span, is a zero shifted by an over-pressure or a drifted bridge reference, reading low (the direction that lowers the skid-onset pressure) by more than the unit's 1 MPa disagreement tolerance; default -1.5e6; range -6.5e7..6.5e7 */
     double pressure_drift_paps;       /* pressure transducer drift, signed, Pa per s since the onset, added to the offset (0: the default fault is a steady shift; -1e5 adds 1.5 MPa in 15 s); default 0; range -1e7..1e7 */
     int valve_dac_stuck_count;        /* the count the stuck valve DAC holds: -1 = the count of the last period before the onset (a frozen output latch), 0..4095 a count of its own (a shorted bit pattern); default -1; range -1..4095 */
+    double missed_period_repeat_s;    /* after the first missed period, the unit misses another one every this long (an overrunning task; 0 = the first only); default 0; range 0..100 */
+    int param_corrupt_row;            /* the corrupted parameter: its row in abs_param_table.h, 0-based (14 = decel_enter_mmps2; `skidproof keys` lists the [abs] keys in that order); default 14; range 0..37 */
+    int param_corrupt_xor;            /* the bits flipped in that field (16384 makes the default 40 m/s^2 decel_enter 56.4 m/s^2, inside the range abs_init accepts); default 16384; range 1..65535 */
+    int fault_discretes_stuck_value;  /* the word the stuck fault discretes read (each bit one line); default 255; range 0..255 */
 } sim_fault_params_t;
 
 /* Every field of sim_faults_t (fault_onset, the FMEA grid); the static
@@ -122,7 +128,8 @@ typedef struct sim_fault_params {
     X(wow_invalid_time_s) X(supply_loss_time_s) X(supply_reduced_time_s)                   \
     X(brake_leak_time_s) X(pedal_b_stuck_time_s) X(pedal_b_open_time_s)                   \
     X(pressure_offset_time_s) X(abs_switch_stuck_armed_time_s) X(valve_dac_stuck_time_s)  \
-    X(fault_discretes_lost_time_s) X(inop_stuck_on_time_s)
+    X(fault_discretes_lost_time_s) X(inop_stuck_on_time_s) X(param_corrupt_time_s)         \
+    X(fault_discretes_stuck_time_s)
 
 /* One run. Fault and pedal times are run times (s since start) unless noted. */
 typedef struct scenario {

@@ -9,10 +9,12 @@
 #include <string.h>
 
 #include "abs_ideal.h"
+#include "abs_exec.h"
 #include "abs_unit.h"
 #include "hwio.h"
 #include "hyd_fault.h"
 #include "metrics.h"
+#include "param_fault.h"
 #include "pedal.h"
 #include "pulse_fault.h"
 #include "range_check.h"
@@ -21,8 +23,10 @@
 /* Everything that changes during one run. */
 typedef struct sim_run_ctx {
     const scenario_t *sc;
-    abs_params_t abs;
+    abs_params_t abs_nvm;    /* the unit's parameters as loaded: its non-volatile store */
+    abs_params_t abs;        /* the copy in use (RAM, which FM-37 corrupts) */
     abs_state_t unit;
+    abs_exec_t exec;         /* the unit's executive (SR-23..SR-25) */
     abs_retained_t retained; /* the unit's retained failure record (SR-22), after its last step */
     hwio_state_t hw;
     plant_state_t plant;
@@ -43,7 +47,9 @@ typedef struct sim_run_ctx {
     double first_fault_t;
     double first_inop_t;
     double annunciated_t; /* first fault or inop at or after the fault onset */
-    int missed_done;      /* the injected missed period (FM-35) has happened */
+    double next_miss_t;   /* run time from which the unit misses its next period (FM-35) */
+    double last_sample_t; /* run time of the last frame the unit sampled (its sample timer) */
+    int corrupt_done;     /* the injected parameter corruption (FM-37) has happened */
     int reset_done;       /* the injected unit reset (FM-36) has happened */
     const sim_unit_ops_t *ext; /* external unit, or NULL for the linked controller */
     sim_unit_view_t view;      /* the external unit's view after the last period */
@@ -233,12 +239,25 @@ static int unit_period(sim_run_ctx_t *c, char *err, size_t len)
     double t = c->plant.time_s;
     const uint32_t period = c->period++;
     c->pedal = pedal_fraction_at(&sc->pedal, t, c->plant.main_touchdown_time_s);
-    if (!c->missed_done && hwio_fault_active(f->missed_period_time_s, t)) {
-        c->missed_done = 1;
+    if (hwio_fault_active(f->missed_period_time_s, t) && t >= c->next_miss_t) {
+        /* half a period early: the run time is a sum of periods, never exact */
+        c->next_miss_t = (sc->fault_params.missed_period_repeat_s > 0.0)
+                             ? t + sc->fault_params.missed_period_repeat_s -
+                                   0.5 * sc->sim.control_period_s
+                             : INFINITY;
         note_annunciation(c, t);
         return SIM_OK;
     }
+    if (!c->corrupt_done && hwio_fault_active(f->param_corrupt_time_s, t)) {
+        c->corrupt_done = 1;
+        param_fault_apply(&c->abs, sc->fault_params.param_corrupt_row,
+                          (uint32_t)sc->fault_params.param_corrupt_xor);
+    }
     hwio_sample(&c->hw, sc, &c->plant, c->aux.main_stroke_m, c->pedal, t, &fr);
+    /* the executive's inputs: the sample timer, and the discretes as the
+     * aircraft received them last period (the wrap-around) */
+    const abs_exec_in_t x = hwio_exec_inputs(t - c->last_sample_t, &c->out);
+    c->last_sample_t = t;
     pulse_faults_apply(&c->pulses, sc, t, sc->sim.control_period_s, &fr);
     c->hw.last = fr; /* a stuck count holds what the counter delivered */
     c->wow = fr.weight_on_wheels;
@@ -251,7 +270,7 @@ static int unit_period(sim_run_ctx_t *c, char *err, size_t len)
                 return fail(err, len, SIM_ERR_UNIT, "external unit failed at reset", why);
             }
         }
-        if (c->ext->step(c->ext->ctx, period, &fr, &c->out, &c->view, why, sizeof why) != 0) {
+        if (c->ext->step(c->ext->ctx, period, &fr, &x, &c->out, &c->view, why, sizeof why) != 0) {
             char at[300];
             (void)snprintf(at, sizeof at, "%s (control period %lu, t = %.4f s)", why,
                            (unsigned long)period, t);
@@ -261,13 +280,16 @@ static int unit_period(sim_run_ctx_t *c, char *err, size_t len)
         if (!c->reset_done && hwio_fault_active(f->unit_reset_time_s, t)) {
             c->reset_done = 1;
             /* accepted at setup: the same parameters */
+            /* a restart loads the parameters from their store again */
+            c->abs = c->abs_nvm;
             if (sc->fault_params.unit_reset_warm == 1) {
                 (void)abs_restart(&c->unit, &c->abs, &c->retained);
             } else {
                 (void)abs_init(&c->unit, &c->abs);
             }
+            abs_exec_init(&c->exec, &c->abs);
         }
-        abs_step(&c->unit, &c->abs, &fr, &c->out);
+        abs_exec_step(&c->exec, &c->unit, &c->abs, &fr, &x, &c->out);
         abs_retain(&c->unit, &c->retained);
     } else if (sc->abs_unit == SIM_ABS_OFF) {
         c->out.valve_dac = hwio_pedal_to_dac(fr.pedal_adc);
@@ -360,11 +382,17 @@ static int setup(sim_run_ctx_t *c, const scenario_t *sc, const sim_unit_ops_t *e
             return fail(err, len, SIM_ERR_ABS_PARAM, "abs_init refused the parameters",
                         abs_param_error_text(rc));
         }
+        abs_exec_init(&c->exec, &c->abs);
     }
+    c->abs_nvm = c->abs;
+    c->next_miss_t = -INFINITY;
+
     int rc = plant_init(&c->plant, &sc->plant, &sc->initial);
     if (rc != PLANT_OK) {
         return fail(err, len, SIM_ERR_PLANT, "plant_init failed", plant_error_text(rc));
     }
+    /* the first frame covers one period, as every on-time frame */
+    c->last_sample_t = c->plant.time_s - sc->sim.control_period_s;
     hwio_init(&c->hw, &c->plant);
     hyd_fault_init(&c->hyd, sc);
     pulse_faults_init(&c->pulses, (uint32_t)sc->fault_params.fault_seed);

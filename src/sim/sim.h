@@ -149,10 +149,10 @@ typedef struct sim_unit_ops {
     void *ctx;
     /* abs_init with *p (its io filled from the scenario) */
     int (*init)(void *ctx, const abs_params_t *p, char *err, size_t err_len);
-    /* abs_step for control period `period` (0-based; a period the unit
+    /* abs_exec_step for control period `period` (0-based; a period the unit
      * misses, FM-35, is skipped) */
-    int (*step)(void *ctx, uint32_t period, const abs_frame_t *in, abs_output_t *out,
-                sim_unit_view_t *view, char *err, size_t err_len);
+    int (*step)(void *ctx, uint32_t period, const abs_frame_t *in, const abs_exec_in_t *x,
+                abs_output_t *out, sim_unit_view_t *view, char *err, size_t err_len);
     /* abs_init again with the same parameters (FM-36) */
     int (*reset)(void *ctx, uint32_t period, char *err, size_t err_len);
 } sim_unit_ops_t;

@@ -29,6 +29,7 @@
 
 #include "abs_frame.h"
 #include "scenario_ini.h"
+#include "sys_monitor.h"
 #include "test_files.h"
 #include "test_scenarios.h"
 
@@ -235,6 +236,74 @@ static void test_SR_22_reset_after_wheel_sensor_failure_wet(void **state)
     }
 }
 
+/* SR-23: one missed period at 5 s on wet: before, the doubled count left
+ * the window as a spurious skid (879.0 m, x1.018, unannunciated); the frame
+ * is now held and the stop is the fault-free run's (measured 863.5 m).
+ * Every other period missed from 5 s: the unit is declared failed within
+ * 17 frames (measured 30 ms) and the crew brakes manually (measured 1051.0
+ * m, abs=off 1108.1 m). */
+static void test_SR_23_missed_periods_wet(void **state)
+{
+    (void)state;
+    sim_summary_t once, every, nominal, off;
+    test_run_scenario("scenarios/fmea/wet_miss5_on.ini", &once);
+    test_run_scenario("scenarios/wet_on.ini", &nominal);
+    assert_int_equal(once.stopped, 1);
+    assert_int_equal(once.faults_seen, 0u);
+    assert_int_equal(once.violations, 0u);
+    if (once.stop_distance_m > 1.002 * nominal.stop_distance_m) {
+        fail_msg("one missed period: %.1f m against %.1f m", once.stop_distance_m,
+                 nominal.stop_distance_m);
+    }
+    test_run_scenario("scenarios/fmea/wet_miss5_every4ms_on.ini", &every);
+    test_run_scenario_as("scenarios/wet_on.ini", SIM_ABS_OFF, &off);
+    assert_int_equal(every.stopped, 1);
+    assert_true(every.faults_seen & ABS_FAULT_UNIT);
+    assert_true(every.first_inop_time_s >= 5.0 && every.first_inop_time_s <= 5.05);
+    assert_true(every.stop_distance_m <= off.stop_distance_m);
+    assert_int_equal(every.violations, 0u);
+}
+
+/* SR-24: decel_enter corrupted at 5 s on wet (40 -> 56.4 m/s^2, inside
+ * its range): declared in the same period, manual braking (measured 1051.3
+ * m against abs=off 1108.1 m). */
+static void test_SR_24_corrupted_parameter_wet(void **state)
+{
+    (void)state;
+    sim_summary_t f, off;
+    test_run_scenario("scenarios/fmea/wet_param5_on.ini", &f);
+    test_run_scenario_as("scenarios/wet_on.ini", SIM_ABS_OFF, &off);
+    assert_int_equal(f.stopped, 1);
+    assert_int_equal(f.faults_seen, ABS_FAULT_UNIT);
+    assert_true(f.annunciation_latency_s >= 0.0 && f.annunciation_latency_s <= 0.0025);
+    assert_true(f.stop_distance_m <= off.stop_distance_m);
+    assert_int_equal(f.violations, 0u);
+}
+
+/* SR-25: the fault word lost at the aircraft and the valve stuck closed
+ * from 5 s on wet: before, the BRAKE_PRESSURE fault never reached the crew
+ * (no inop: an unannunciated total loss, SYS-02 and SYS-10 violated); now
+ * the unit sees its fault word not read back and drives inop (measured
+ * 0.208 s after the onset). SYS-02 stays violated as for the valve stuck
+ * closed alone: the model has no alternate brake to restore braking. The
+ * inop line stuck off with the wheel sensor dead: the UNIT bit joins
+ * WHEEL on the fault word. */
+static void test_SR_25_lost_fault_word_with_valve_closed_wet(void **state)
+{
+    (void)state;
+    sim_summary_t f;
+    test_run_scenario("scenarios/fmea/wet_lost5_closed5_on.ini", &f);
+    assert_int_equal(f.faults_seen, 0u);
+    assert_true(f.first_inop_time_s >= 5.0 && f.first_inop_time_s <= 5.3);
+    assert_int_equal(f.violations & (1u << SYS_MON_BIT_SYS_10), 0u);
+    sim_summary_t g;
+    test_run_scenario("scenarios/fmea/wet_inopoff5_main5_on.ini", &g);
+    assert_true(g.first_inop_time_s < 0.0);
+    assert_true(g.faults_seen & ABS_FAULT_UNIT);
+    assert_true(g.faults_seen & ABS_FAULT_WHEEL_SENSOR);
+    assert_int_equal(g.stopped, 1);
+}
+
 /* SR-20: drop-outs of the main-wheel sensor (0.5 ms at 50 ms mean gaps)
  * from 5 s on wet; before: 1508.0 m (x1.75), unannunciated (spurious 4E
  * releases). Measured: WHEEL after 0.520 s, 1048.7 m, manual braking from
@@ -339,6 +408,9 @@ int main(void)
         cmocka_unit_test(test_SR_17_valve_stuck_closed_annunciated),
         cmocka_unit_test(test_SR_17_frozen_reading_during_modulation_wet),
         cmocka_unit_test(test_SR_22_reset_after_wheel_sensor_failure_wet),
+        cmocka_unit_test(test_SR_23_missed_periods_wet),
+        cmocka_unit_test(test_SR_24_corrupted_parameter_wet),
+        cmocka_unit_test(test_SR_25_lost_fault_word_with_valve_closed_wet),
         cmocka_unit_test(test_SR_18_stuck_nose_count_wet),
         cmocka_unit_test(test_SR_18_stuck_wheel_count_snow),
         cmocka_unit_test(test_SR_19_wow_stuck_air_dry),

@@ -28,7 +28,10 @@ static inline int hil_msg_equal(const hil_msg_t *a, const hil_msg_t *b)
            a->frame.nose_pulses == b->frame.nose_pulses &&
            a->frame.weight_on_wheels == b->frame.weight_on_wheels &&
            a->frame.abs_switch == b->frame.abs_switch &&
-           a->frame.pedal_b_adc == b->frame.pedal_b_adc && a->out.valve_dac == b->out.valve_dac &&
+           a->frame.pedal_b_adc == b->frame.pedal_b_adc &&
+           a->exec.elapsed_us == b->exec.elapsed_us &&
+           a->exec.inop_readback == b->exec.inop_readback &&
+           a->exec.faults_readback == b->exec.faults_readback && a->out.valve_dac == b->out.valve_dac &&
            a->out.situation == b->out.situation && a->out.faults == b->out.faults &&
            a->out.antiskid_inop == b->out.antiskid_inop &&
            a->view.decel_mmps2 == b->view.decel_mmps2 && a->view.ref_mmps == b->view.ref_mmps &&

@@ -35,6 +35,7 @@ static hil_msg_t sample(uint8_t type)
         break;
     case HIL_MSG_FRAME:
         m.frame = (abs_frame_t){1022, 1023, 65535, 12, 1, 255, 700};
+        m.exec = (abs_exec_in_t){4000, 1, 0x81};
         break;
     case HIL_MSG_OUTPUT:
         m.out = (abs_output_t){4095, 10, 0x3F, 1};
@@ -69,12 +70,13 @@ static void frame_layout_is_little_endian(void **state)
     hil_msg_t m = sample(HIL_MSG_FRAME);
     uint8_t b[HIL_MAX_FRAME];
     size_t n = hil_encode(&m, b, sizeof b);
-    const uint8_t want[] = {'S', 'K', 2, 3, 12, 0, 0x04, 0x03, 0x02, 0x01, 0xD0, 0xC0, 0xB0, 0xA0,
-                            0xFE, 0x03, 0xFF, 0x03, 0xFF, 0xFF, 12, 0, 1, 255, 0xBC, 0x02};
+    const uint8_t want[] = {'S', 'K', 3, 3, 16, 0, 0x04, 0x03, 0x02, 0x01, 0xD0, 0xC0, 0xB0, 0xA0,
+                            0xFE, 0x03, 0xFF, 0x03, 0xFF, 0xFF, 12, 0, 1, 255, 0xBC, 0x02,
+                            0xA0, 0x0F, 1, 0x81};
     assert_int_equal(n, sizeof want + 4);
     assert_memory_equal(b, want, sizeof want);
     uLong z = crc32(0L, b, (uInt)sizeof want);
-    assert_int_equal(b[26] | (uint32_t)b[27] << 8 | (uint32_t)b[28] << 16 | (uint32_t)b[29] << 24,
+    assert_int_equal(b[30] | (uint32_t)b[31] << 8 | (uint32_t)b[32] << 16 | (uint32_t)b[33] << 24,
                      (uint32_t)z);
 }
 

@@ -296,10 +296,13 @@ static int log_faults(const sim_trace_row_t *row, void *ctx)
 }
 
 /* FM-41 with FM-26: the valve stuck closed is annunciated by the fault word
- * alone; with the fault discretes lost nothing reaches the aircraft, and
- * the run records it so: no fault seen, not annunciated, SYS-10's and
- * SYS-02's annunciation deadlines missed, no fault bit in the trace. */
-static void test_lost_fault_discretes_hide_the_annunciation(void **state)
+ * alone; with the fault discretes lost no fault bit reaches the aircraft
+ * (none in the trace, none seen), and before SR-25 nothing did: not
+ * annunciated, SYS-10's and SYS-02's annunciation deadlines missed. With
+ * the wrap-around the unit finds its fault word not read back and drives
+ * inop instead, within SYS-10's 0.3 s; SYS-02 stays violated as for the
+ * valve alone (no alternate brake restores braking in the model). */
+static void test_lost_fault_discretes_annunciated_by_inop(void **state)
 {
     (void)state;
     static scenario_t sc;
@@ -311,15 +314,17 @@ static void test_lost_fault_discretes_hide_the_annunciation(void **state)
     assert_true(shown.faults_seen & ABS_FAULT_BRAKE_PRESSURE);
     assert_true(shown.annunciation_latency_s >= 0.0 && shown.annunciation_latency_s < 0.3);
     assert_false(shown.violations & (1u << SYS_MON_BIT_SYS_10));
+    assert_true(shown.first_inop_time_s < 0.0);
     sc.faults.fault_discretes_lost_time_s = 5.0;
     sim_summary_t lost;
     fault_log_t log = {0u};
     run(&sc, log_faults, &log, &lost);
     assert_int_equal(lost.faults_seen, 0u);
     assert_true(lost.first_fault_time_s < 0.0);
-    assert_true(lost.annunciation_latency_s < 0.0);
     assert_int_equal(log.faults_or, 0u);
-    assert_true(lost.violations & (1u << SYS_MON_BIT_SYS_10));
+    assert_true(lost.first_inop_time_s >= 5.0);
+    assert_true(lost.annunciation_latency_s >= 0.0 && lost.annunciation_latency_s < 0.3);
+    assert_false(lost.violations & (1u << SYS_MON_BIT_SYS_10));
     assert_true(lost.violations & (1u << SYS_MON_BIT_SYS_02));
 }
 
@@ -336,7 +341,7 @@ int main(void)
         cmocka_unit_test(test_pressure_offset_in_closed_loop_is_seen_by_the_unit),
         cmocka_unit_test(test_switch_stuck_armed_loses_the_crews_off),
         cmocka_unit_test(test_valve_dac_stuck_in_closed_loop),
-        cmocka_unit_test(test_lost_fault_discretes_hide_the_annunciation),
+        cmocka_unit_test(test_lost_fault_discretes_annunciated_by_inop),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
