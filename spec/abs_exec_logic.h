@@ -35,11 +35,11 @@
 */
 
 #define abs_exec_ok(e)                                                                     \
-    ((e)->initialized == 1 && abs_params_ok(&(e)->params) &&                               \
+    ((e)->initialized == 1 &&                                                               \
      (e)->late_level <= ABS_LATE_FAULT_LEVEL && (e)->wrap_bad <= ABS_WRAP_FAULT_PERIODS && \
      (e)->timing_dead <= 1 && (e)->params_dead <= 1 && (e)->wrap_dead <= 1 &&              \
-     (e)->known <= 1 && (e)->last.valve_dac <= ABS_DAC_MAX &&                              \
-     1 <= (e)->last.situation <= 10 && (e)->last.antiskid_inop <= 1)
+     (e)->known <= 1 && (e)->last_valve <= ABS_DAC_MAX &&                                  \
+     1 <= (e)->last_situation <= 10 && (e)->last_faults <= 255 && (e)->last_inop <= 255)
 
 /* SR-23, SR-24: the core is not run and the pedal passes through */
 #define abs_exec_core_failed(e) ((e)->timing_dead == 1 || (e)->params_dead == 1)

@@ -7,7 +7,8 @@
  *                    (built-in mu shape; the table model is not analysed:
  *                    docs/proofs.md);
  *   eva_closed_loop  one closed-loop control period: I/O sampling, the ABS
- *                    unit (abs_step), the DAC command and plant_substeps
+ *                    unit (abs_exec_step around abs_step; the executive's
+ *                    inputs anywhere in their type), the DAC command and plant_substeps
  *                    plant steps, as sim.c's unit_period/plant_period do.
  *
  * Select with -main. Eva then reports every possible NaN/infinity (with
@@ -16,6 +17,7 @@
 #ifdef __FRAMAC__
 #include "__fc_builtin.h"
 
+#include "abs_exec.h"
 #include "abs_unit.h"
 #include "hwio.h"
 #include "plant.h"
@@ -153,6 +155,10 @@ int eva_closed_loop(void)
     if (abs_init(&unit, &ap) != 0) {
         return -1;
     }
+    static abs_exec_t exec;
+    abs_exec_init(&exec);
+    static abs_params_t shadow;
+    shadow = ap;
     plant_state_t s;
     any_state(&s, &sc.plant);
     hwio_state_t hw;
@@ -162,7 +168,11 @@ int eva_closed_loop(void)
     double stroke = Frama_C_double_interval(0.0, 0.4);
     hwio_sample(&hw, &sc, &s, stroke, pedal, s.time_s, &fr);
     abs_output_t out;
-    abs_step(&unit, &ap, &fr, &out);
+    abs_exec_in_t x;
+    x.elapsed_us = (uint16_t)Frama_C_interval(0, 65535);
+    x.inop_readback = (uint8_t)Frama_C_interval(0, 255);
+    x.faults_readback = (uint8_t)Frama_C_interval(0, 255);
+    abs_exec_step(&exec, &unit, &ap, &shadow, &fr, &x, &out);
     plant_inputs_t u = {hwio_valve_command_pa(&sc, out.valve_dac), 0, 0.0};
     double dt = sc.sim.control_period_s / (double)sc.sim.plant_substeps;
     plant_aux_t aux;

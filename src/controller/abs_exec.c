@@ -9,8 +9,6 @@
  * that a parameter added to the table is compared without an edit here. */
 #define ABS_SAME_IO(g, f, ...) &&(a->io.f == b->io.f)
 #define ABS_SAME_PARAM(g, f, ...) &&(a->f == b->f)
-#define ABS_COPY_IO(g, f, ...) e->params.io.f = p->io.f;
-#define ABS_COPY_PARAM(g, f, ...) e->params.f = p->f;
 
 /*@ requires \valid_read(a) && \valid_read(b);
     assigns \nothing;
@@ -52,12 +50,12 @@ static uint16_t demand_of(const abs_state_t *s, const abs_frame_t *in)
     return abs_pedal_to_dac(abs_pedal_count(a, a_ok, b, b_ok));
 }
 
-void abs_exec_init(abs_exec_t *e, const abs_params_t *p)
+void abs_exec_init(abs_exec_t *e)
 {
-    e->last.valve_dac = 0u;
-    e->last.situation = ABS_SIT_AIRBORNE;
-    e->last.faults = 0u;
-    e->last.antiskid_inop = 0u;
+    e->last_valve = 0u;
+    e->last_situation = ABS_SIT_AIRBORNE;
+    e->last_faults = 0u;
+    e->last_inop = 0u;
     e->late_level = 0u;
     e->wrap_bad = 0u;
     e->timing_dead = 0u;
@@ -65,11 +63,6 @@ void abs_exec_init(abs_exec_t *e, const abs_params_t *p)
     e->wrap_dead = 0u;
     e->known = 0u;
     e->initialized = 1u;
-    /* field by field from the table (a struct copy left WP's provers
-     * without the fields' equalities), and last: the postcondition then
-     * reads the copy with no store after it */
-    ABS_IO_TABLE(ABS_COPY_IO)
-    ABS_PARAM_TABLE(ABS_COPY_PARAM)
 }
 
 /* The facts of abs_step that the executive's contract uses, as a contract
@@ -85,66 +78,81 @@ void abs_exec_init(abs_exec_t *e, const abs_params_t *p)
     ensures out->valve_dac == s->cmd_q8 / 256 && out->situation == s->situation;
     ensures 1 <= out->situation <= 10;
     ensures out->valve_dac <= \old(abs_demand_of(in, s));
+    ensures out->faults < ABS_FAULT_UNIT;
 */
 static void run_core(abs_state_t *s, const abs_params_t *p, const abs_frame_t *in, abs_output_t *out)
 {
     abs_step(s, p, in, out);
 }
 
-void abs_exec_step(abs_exec_t *e, abs_state_t *s, const abs_params_t *p, const abs_frame_t *in,
-                   const abs_exec_in_t *x, abs_output_t *out)
+void abs_exec_step(abs_exec_t *e, abs_state_t *s, const abs_params_t *p,
+                   const abs_params_t *p_shadow, const abs_frame_t *in, const abs_exec_in_t *x,
+                   abs_output_t *out)
 {
-    const abs_output_t last = e->last;
-    const uint8_t late = frame_late(x->elapsed_us, e->params.io.period_us);
-    uint16_t level = (e->late_level > 0u) ? (uint16_t)(e->late_level - 1u) : 0u;
-    if (late == 1u) {
-        level = (e->late_level + ABS_LATE_CHARGE < ABS_LATE_FAULT_LEVEL)
-                    ? (uint16_t)(e->late_level + ABS_LATE_CHARGE)
-                    : (uint16_t)ABS_LATE_FAULT_LEVEL;
-    }
-    e->late_level = level;
-    if (level == ABS_LATE_FAULT_LEVEL) {
-        e->timing_dead = 1u;
-    }
-    if (params_same(p, &e->params) == 0u) {
-        e->params_dead = 1u;
-    }
-    const uint8_t mismatch = (e->known == 1u && (x->inop_readback != last.antiskid_inop ||
-                                                 x->faults_readback != last.faults))
+    /* every input read before the first store: the facts about *p, *x
+     * and *in then need no argument that the stores to *e missed them */
+    const uint8_t late = frame_late(x->elapsed_us, p->io.period_us);
+    /* the ranges of SR-11 again (what the core's proof assumes of *p),
+     * and the second copy (a change inside the ranges) */
+    const int rc = abs_params_check(p);
+    const uint8_t same = params_same(p, p_shadow);
+    const uint16_t demand = demand_of(s, in);
+    /* in range by the invariant (abs_exec_ok) */
+    const uint16_t last_valve = (uint16_t)e->last_valve;
+    const uint8_t last_situation = (uint8_t)e->last_situation;
+    const uint8_t last_faults = (uint8_t)e->last_faults;
+    const uint8_t last_inop = (uint8_t)e->last_inop;
+    const uint8_t mismatch = (e->known == 1u && (x->inop_readback != last_inop ||
+                                                 x->faults_readback != last_faults))
                                  ? 1u
                                  : 0u;
-    uint16_t bad = 0u;
+
+    uint64_t level = (e->late_level > 0u) ? e->late_level - 1u : 0u;
+    if (late == 1u) {
+        level = (e->late_level + ABS_LATE_CHARGE < ABS_LATE_FAULT_LEVEL)
+                    ? e->late_level + ABS_LATE_CHARGE
+                    : ABS_LATE_FAULT_LEVEL;
+    }
+    uint64_t bad = 0u;
     if (mismatch == 1u) {
-        bad = (e->wrap_bad < ABS_WRAP_FAULT_PERIODS) ? (uint16_t)(e->wrap_bad + 1u) : e->wrap_bad;
+        bad = (e->wrap_bad < ABS_WRAP_FAULT_PERIODS) ? e->wrap_bad + 1u : e->wrap_bad;
     }
-    e->wrap_bad = bad;
-    if (bad == ABS_WRAP_FAULT_PERIODS) {
-        e->wrap_dead = 1u;
-    }
-    const uint16_t demand = demand_of(s, in);
-    uint8_t core_faults = last.faults;
-    uint8_t inop = 1u;
-    if (e->timing_dead == 1u || e->params_dead == 1u) {
+    const uint8_t timing_dead = (e->timing_dead == 1u || level == ABS_LATE_FAULT_LEVEL) ? 1u : 0u;
+    const uint8_t params_dead =
+        (e->params_dead == 1u || rc != ABS_PARAM_OK || same == 0u) ? 1u : 0u;
+    const uint8_t wrap_dead = (e->wrap_dead == 1u || bad == ABS_WRAP_FAULT_PERIODS) ? 1u : 0u;
+
+    const uint8_t failed = (timing_dead == 1u || params_dead == 1u || wrap_dead == 1u) ? 1u : 0u;
+    const uint8_t unit_bit = (failed == 1u) ? (uint8_t)ABS_FAULT_UNIT : 0u;
+    if (timing_dead == 1u || params_dead == 1u) {
         /* the parameters in use may be invalid: not one of them is read */
         out->valve_dac = demand;
         out->situation = ABS_SIT_INCREASE;
+        out->faults = (uint8_t)(last_faults % ABS_FAULT_UNIT + unit_bit);
+        out->antiskid_inop = 1u;
     } else if (late == 1u) {
         /* the counts span the wrong time: the core keeps its state */
-        out->valve_dac = (last.valve_dac <= demand) ? last.valve_dac : demand;
-        out->situation = last.situation;
-        inop = last.antiskid_inop;
+        out->valve_dac = (last_valve <= demand) ? last_valve : demand;
+        out->situation = last_situation;
+        out->faults = (uint8_t)(last_faults % ABS_FAULT_UNIT + unit_bit);
+        out->antiskid_inop = (failed == 1u) ? 1u : last_inop;
     } else {
-        /* the copy, which equals *p field by field here (SR-24): its
-         * validity is the executive's invariant */
-        run_core(s, &e->params, in, out);
-        core_faults = out->faults;
-        inop = (out->antiskid_inop != 0u) ? 1u : 0u;
+        run_core(s, p, in, out);
+        /* stores after the core's only where they change something: each
+         * costs the proof a frame argument for the core's state */
+        if (failed == 1u) {
+            out->faults = (uint8_t)(out->faults + ABS_FAULT_UNIT);
+            out->antiskid_inop = 1u;
+        }
     }
-    const uint8_t failed =
-        (e->timing_dead == 1u || e->params_dead == 1u || e->wrap_dead == 1u) ? 1u : 0u;
-    /* the core's bits never reach ABS_FAULT_UNIT; % keeps that explicit */
-    out->faults = (uint8_t)(core_faults % ABS_FAULT_UNIT + ((failed == 1u) ? ABS_FAULT_UNIT : 0u));
-    out->antiskid_inop = (failed == 1u) ? 1u : inop;
-    e->last = *out;
+    e->late_level = level;
+    e->wrap_bad = bad;
+    e->timing_dead = timing_dead;
+    e->params_dead = params_dead;
+    e->wrap_dead = wrap_dead;
+    e->last_valve = out->valve_dac;
+    e->last_situation = out->situation;
+    e->last_faults = out->faults;
+    e->last_inop = out->antiskid_inop;
     e->known = 1u;
 }

@@ -598,6 +598,11 @@ static int check_params(const abs_params_t *p)
     return check_thresholds(p);
 }
 
+int abs_params_check(const abs_params_t *p)
+{
+    return check_params(p);
+}
+
 int abs_init(abs_state_t *s, const abs_params_t *p)
 {
     s->initialized = 0u;

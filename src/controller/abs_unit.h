@@ -199,6 +199,16 @@ void abs_retain(const abs_state_t *s, abs_retained_t *r);
 */
 int abs_restart(abs_state_t *s, const abs_params_t *p, const abs_retained_t *r);
 
+/* The ranges and relations abs_init checks (SR-11), on their own: 0
+ * (ABS_PARAM_OK) or the ABS_PARAM_* code abs_init would give for them. The
+ * executive checks the set in use with it every period. [SR-11, SR-24] */
+/*@ requires \valid_read(p);
+    assigns \nothing;
+    ensures 0 <= \result < ABS_PARAM_COUNT;
+    ensures SR_11_SR_24_checked: \result == ABS_PARAM_OK <==> abs_params_ok(p);
+*/
+int abs_params_check(const abs_params_t *p);
+
 /* Text for an abs_init result code (never NULL). */
 /*@ assigns \nothing;
     ensures \valid_read(\result);

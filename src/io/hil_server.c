@@ -24,6 +24,7 @@ typedef struct unit_session {
     abs_state_t s;
     abs_retained_t kept; /* the latched failures a RESET keeps (SR-22) */
     abs_exec_t e;        /* the unit's executive (SR-23..SR-25) */
+    abs_params_t p_shadow; /* the second copy of p the executive compares it with (SR-24) */
     int ready;         /* abs_init accepted the configuration */
     uint32_t next_seq; /* sequence number the next request must carry */
 } unit_session_t;
@@ -47,7 +48,8 @@ static void configure(unit_session_t *u, const hil_msg_t *req, hil_msg_t *rep, i
     abs_retain(&u->s, &u->kept);
     u->ready = rc == ABS_PARAM_OK;
     if (u->ready) {
-        abs_exec_init(&u->e, &u->p);
+        u->p_shadow = u->p;
+        abs_exec_init(&u->e);
     }
     rep->type = HIL_MSG_CONFIG;
     rep->config.init_rc = (uint16_t)rc;
@@ -80,7 +82,7 @@ static int answer(unit_session_t *u, const abs_params_t *base, const hil_msg_t *
         if (!u->ready) {
             return HIL_ERR_UNEXPECTED; /* no accepted HELLO yet */
         }
-        abs_exec_step(&u->e, &u->s, &u->p, &req->frame, &req->exec, &rep->out);
+        abs_exec_step(&u->e, &u->s, &u->p, &u->p_shadow, &req->frame, &req->exec, &rep->out);
         abs_retain(&u->s, &u->kept);
         rep->type = HIL_MSG_OUTPUT;
         rep->view.decel_mmps2 = u->s.decel_mmps2;

@@ -293,7 +293,7 @@ const key_desc_t scenario_keys[] = {
     KI("faults", "valve_dac_stuck_count", offsetof(scenario_file_t, sc.fault_params.valve_dac_stuck_count), "-", -1, 4095, "the count the stuck valve DAC holds: -1 = the count of the last period before the onset (a frozen output latch), 0..4095 a count of its own (a shorted bit pattern)"),
     KD("faults", "missed_period_repeat_s", offsetof(scenario_file_t, sc.fault_params.missed_period_repeat_s), "s", 0, 100, "after the first missed period, the unit misses another one every this long (an overrunning task; 0 = the first only)"),
     KI("faults", "param_corrupt_row", offsetof(scenario_file_t, sc.fault_params.param_corrupt_row), "-", 0, 37, "the corrupted parameter: its row in abs_param_table.h, 0-based (14 = decel_enter_mmps2; `skidproof keys` lists the [abs] keys in that order)"),
-    KI("faults", "param_corrupt_xor", offsetof(scenario_file_t, sc.fault_params.param_corrupt_xor), "-", 1, 65535, "the bits flipped in that field (16384 makes the default 40 m/s^2 decel_enter 56.4 m/s^2, inside the accepts)"),
+    KI("faults", "param_corrupt_xor", offsetof(scenario_file_t, sc.fault_params.param_corrupt_xor), "-", 1, 65535, "the bits flipped in that field (32768 makes the default decel_enter of 40 m/s^2 7.2 m/s^2, inside the accepts: every braking deceleration then reads as a skid)"),
     KI("faults", "fault_discretes_stuck_value", offsetof(scenario_file_t, sc.fault_params.fault_discretes_stuck_value), "-", 0, 255, "the word the stuck fault discretes read (each bit one line)"),
     /* END GENERATED ROWS */
 };

@@ -51,7 +51,7 @@ void scenario_default(scenario_t *sc)
     sc->fault_params.valve_dac_stuck_count = -1;
     sc->fault_params.missed_period_repeat_s = 0.0;
     sc->fault_params.param_corrupt_row = 14;
-    sc->fault_params.param_corrupt_xor = 16384;
+    sc->fault_params.param_corrupt_xor = 32768;
     sc->fault_params.fault_discretes_stuck_value = 255;
 
     abs_io_config_t io;

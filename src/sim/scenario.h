@@ -111,7 +111,7 @@ typedef struct sim_fault_params {
     int valve_dac_stuck_count;        /* the count the stuck valve DAC holds: -1 = the count of the last period before the onset (a frozen output latch), 0..4095 a count of its own (a shorted bit pattern); default -1; range -1..4095 */
     double missed_period_repeat_s;    /* after the first missed period, the unit misses another one every this long (an overrunning task; 0 = the first only); default 0; range 0..100 */
     int param_corrupt_row;            /* the corrupted parameter: its row in abs_param_table.h, 0-based (14 = decel_enter_mmps2; `skidproof keys` lists the [abs] keys in that order); default 14; range 0..37 */
-    int param_corrupt_xor;            /* the bits flipped in that field (16384 makes the default 40 m/s^2 decel_enter 56.4 m/s^2, inside the range abs_init accepts); default 16384; range 1..65535 */
+    int param_corrupt_xor;            /* the bits flipped in that field (32768 makes the default decel_enter of 40 m/s^2 7.2 m/s^2, inside the range abs_init accepts: every braking deceleration then reads as a skid); default 32768; range 1..65535 */
     int fault_discretes_stuck_value;  /* the word the stuck fault discretes read (each bit one line); default 255; range 0..255 */
 } sim_fault_params_t;
 

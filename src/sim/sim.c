@@ -25,6 +25,7 @@ typedef struct sim_run_ctx {
     const scenario_t *sc;
     abs_params_t abs_nvm;    /* the unit's parameters as loaded: its non-volatile store */
     abs_params_t abs;        /* the copy in use (RAM, which FM-37 corrupts) */
+    abs_params_t abs_shadow; /* the second copy the executive compares it with (SR-24) */
     abs_state_t unit;
     abs_exec_t exec;         /* the unit's executive (SR-23..SR-25) */
     abs_retained_t retained; /* the unit's retained failure record (SR-22), after its last step */
@@ -280,16 +281,17 @@ static int unit_period(sim_run_ctx_t *c, char *err, size_t len)
         if (!c->reset_done && hwio_fault_active(f->unit_reset_time_s, t)) {
             c->reset_done = 1;
             /* accepted at setup: the same parameters */
-            /* a restart loads the parameters from their store again */
+            /* a restart loads both copies from the store again */
             c->abs = c->abs_nvm;
+            c->abs_shadow = c->abs_nvm;
             if (sc->fault_params.unit_reset_warm == 1) {
                 (void)abs_restart(&c->unit, &c->abs, &c->retained);
             } else {
                 (void)abs_init(&c->unit, &c->abs);
             }
-            abs_exec_init(&c->exec, &c->abs);
+            abs_exec_init(&c->exec);
         }
-        abs_exec_step(&c->exec, &c->unit, &c->abs, &fr, &x, &c->out);
+        abs_exec_step(&c->exec, &c->unit, &c->abs, &c->abs_shadow, &fr, &x, &c->out);
         abs_retain(&c->unit, &c->retained);
     } else if (sc->abs_unit == SIM_ABS_OFF) {
         c->out.valve_dac = hwio_pedal_to_dac(fr.pedal_adc);
@@ -382,9 +384,10 @@ static int setup(sim_run_ctx_t *c, const scenario_t *sc, const sim_unit_ops_t *e
             return fail(err, len, SIM_ERR_ABS_PARAM, "abs_init refused the parameters",
                         abs_param_error_text(rc));
         }
-        abs_exec_init(&c->exec, &c->abs);
+        abs_exec_init(&c->exec);
     }
     c->abs_nvm = c->abs;
+    c->abs_shadow = c->abs;
     c->next_miss_t = -INFINITY;
 
     int rc = plant_init(&c->plant, &sc->plant, &sc->initial);

@@ -115,8 +115,9 @@ static void check_quiet(sys_monitor_t *m, const sys_sample_t *s)
 }
 
 /* SYS-10: a pressure that does not follow the command is annunciated: by
- * a fault discrete, or by antiskid inop where the unit found its fault word
- * not received (SR-25) and the crew sees the lamp instead. */
+ * a fault discrete, or by antiskid inop raised after it started (where the
+ * unit found its fault word not received, SR-25, the crew sees the lamp
+ * instead); an inop already on, as abs = off's, announces nothing new. */
 static void check_tracking(sys_monitor_t *m, const sys_sample_t *s)
 {
     const double dev = s->brake_pressure_pa - s->unit_command_pa;
@@ -127,8 +128,9 @@ static void check_tracking(sys_monitor_t *m, const sys_sample_t *s)
     if (m->track_start_s < 0.0) {
         m->track_start_s = s->t_s;
         m->track_annunciated = 0;
+        m->track_inop_before = s->antiskid_inop != 0u;
     }
-    m->track_annunciated |= s->faults != 0u || s->antiskid_inop != 0u;
+    m->track_annunciated |= s->faults != 0u || (s->antiskid_inop != 0u && !m->track_inop_before);
     if (s->t_s - m->track_start_s >= TRACK_ANNUNCIATE_BY_S && !m->track_annunciated) {
         flag(m, SYS_MON_BIT_SYS_10);
     }

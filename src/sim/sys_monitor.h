@@ -67,7 +67,8 @@ typedef struct sys_monitor {
     int spun_up;
     double quiet_start_s;      /* < 0: demand present and loaded */
     double track_start_s;      /* < 0: brake pressure follows the unit's command */
-    int track_annunciated;     /* a fault bit since the disagreement started */
+    int track_annunciated;     /* a fault bit, or inop raised, since the disagreement started */
+    int track_inop_before;     /* inop was on when the disagreement started (it then says nothing of it) */
     double loaded_run_s;       /* start of the current loaded interval, < 0 when unloaded */
 } sys_monitor_t;
 

@@ -264,9 +264,10 @@ static void test_SR_23_missed_periods_wet(void **state)
     assert_int_equal(every.violations, 0u);
 }
 
-/* SR-24: decel_enter corrupted at 5 s on wet (40 -> 56.4 m/s^2, inside
- * its range): declared in the same period, manual braking (measured 1051.3
- * m against abs=off 1108.1 m). */
+/* SR-24: decel_enter corrupted at 5 s on wet (40 -> 7.2 m/s^2, inside
+ * its range): before, every braking deceleration read as a skid (1550.5 m,
+ * x1.795, unannunciated); declared in the same period, manual braking
+ * (measured 1051.3 m against abs=off 1108.1 m). */
 static void test_SR_24_corrupted_parameter_wet(void **state)
 {
     (void)state;

@@ -20,6 +20,7 @@
  * unit drove (a healthy wrap-around). */
 typedef struct exec_rig {
     rig_t r;
+    abs_params_t shadow; /* the second copy of r.p (SR-24) */
     abs_exec_t e;
     abs_exec_in_t x;
 } exec_rig_t;
@@ -27,7 +28,8 @@ typedef struct exec_rig {
 static void exec_rig_init(exec_rig_t *k)
 {
     rig_init(&k->r);
-    abs_exec_init(&k->e, &k->r.p);
+    k->shadow = k->r.p;
+    abs_exec_init(&k->e);
     k->x.elapsed_us = 2000u;
     k->x.inop_readback = 0u;
     k->x.faults_readback = 0u;
@@ -55,7 +57,7 @@ static const abs_output_t *exec_frame(exec_rig_t *k, abs_frame_t f, int healthy)
         k->x.inop_readback = k->r.out.antiskid_inop;
         k->x.faults_readback = k->r.out.faults;
     }
-    abs_exec_step(&k->e, &k->r.s, &k->r.p, &f, &k->x, &k->r.out);
+    abs_exec_step(&k->e, &k->r.s, &k->r.p, &k->shadow, &f, &k->x, &k->r.out);
     return &k->r.out;
 }
 
@@ -65,7 +67,7 @@ static void exec_rollout(exec_rig_t *k)
     exec_rig_init(k);
     rig_rollout(&k->r, 60.0);
     /* the executive starts here with the rolled-out core */
-    abs_exec_init(&k->e, &k->r.p);
+    abs_exec_init(&k->e);
     for (int i = 0; i < 20; i++) {
         exec_frame(k, frame_at(&k->r, 58.2, 60.0, 1023u), 1);
     }
@@ -224,8 +226,8 @@ static void test_SR_23_sparse_late_frames_ridden_through(void **state)
 
 /* SR-24: "a parameter that changes after abs_init accepted the set is a
  * unit failure, declared in the period it is first seen". Every row of the
- * table and every io field, each on its own (the default corruption keeps
- * decel_enter inside its range: no range check would see it). */
+ * table and every io field, each on its own (the grid's default corruption
+ * keeps decel_enter inside its range: no range check would see it). */
 static void test_SR_24_every_parameter_compared(void **state)
 {
     (void)state;
@@ -255,7 +257,8 @@ static void test_SR_24_every_parameter_compared(void **state)
 }
 
 /* SR-24: latched: putting the value back does not bring the core back;
- * the unchanged set never declares. */
+ * the unchanged set never declares; a corrupted second copy declares as a
+ * corrupted set in use does (which of the two changed is not known). */
 static void test_SR_24_latched_and_no_false_declaration(void **state)
 {
     (void)state;
@@ -272,6 +275,11 @@ static void test_SR_24_latched_and_no_false_declaration(void **state)
     const abs_output_t *o = exec_frame(&k, frame_at(&k.r, 58.2, 60.0, 1023u), 1);
     assert_int_equal(k.e.params_dead, 1u);
     assert_int_equal(o->antiskid_inop, 1u);
+    /* the second copy corrupted instead: the same declaration */
+    exec_rollout(&k);
+    param_fault_apply(&k.shadow, 20, 1u);
+    exec_frame(&k, frame_at(&k.r, 58.2, 60.0, 1023u), 1);
+    assert_int_equal(k.e.params_dead, 1u);
 }
 
 /* SR-23, SR-24, SR-21: the pass-through demand is the core's: the lower

@@ -78,13 +78,18 @@ COMBOS = [
     ("main_sensor_fail+abs_switch_stuck_armed+abs_switch_off", "FM-01+FM-22",
      (("main_sensor_fail_time_s", 0.0), ("abs_switch_stuck_armed_time_s", 0.0),
       ("abs_switch_off_time_s", CREW_SWITCH_OFF_S))),
-    # lost fault discretes hide what the unit annunciates by its fault word
-    # alone (a valve stuck closed: BRAKE_PRESSURE, antiskid still armed),
-    # not what it also annunciates by antiskid inop (a dead wheel sensor)
+    # lost fault discretes hid what the unit annunciates by its fault word
+    # alone (a valve stuck closed: BRAKE_PRESSURE, antiskid still armed)
+    # until SR-25 drove inop for it; not what it also annunciates by
+    # antiskid inop (a dead wheel sensor)
     ("valve_closed+fault_discretes_lost", "FM-26+FM-41",
      (("valve_closed_time_s", 0.0), ("fault_discretes_lost_time_s", 0.0))),
     ("main_sensor_fail+fault_discretes_lost", "FM-01+FM-41",
      (("main_sensor_fail_time_s", 0.0), ("fault_discretes_lost_time_s", 0.0))),
+    # the inop line stuck off hides what the unit annunciates by inop alone
+    # (a dead wheel sensor also sets WHEEL; SR-25 adds UNIT on the fault word)
+    ("main_sensor_fail+inop_stuck_off", "FM-01+FM-39",
+     (("main_sensor_fail_time_s", 0.0), ("inop_stuck_off_time_s", 0.0))),
 ]
 
 
