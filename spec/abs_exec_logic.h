@@ -34,6 +34,15 @@
       core % ABS_FAULT_UNIT + (unit_failed == 1 ? ABS_FAULT_UNIT : 0);
 */
 
+/*@ // SR-09 as the executive sees the core's state: one predicate, so that
+    // the executive's goals carry it folded (the invariant expands to a
+    // hundred conjuncts that the executive never reads)
+    predicate abs_core_state_ok(abs_state_t *s) = abs_state_ok(s);
+
+    // SR-21: the pedal latches the pass-through demand reads
+    predicate abs_core_pedals_ok(abs_state_t *s) = abs_pedal_state_ok(s);
+*/
+
 #define abs_exec_ok(e)                                                                     \
     ((e)->initialized == 1 &&                                                               \
      (e)->late_level <= ABS_LATE_FAULT_LEVEL && (e)->wrap_bad <= ABS_WRAP_FAULT_PERIODS && \

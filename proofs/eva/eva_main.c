@@ -172,7 +172,7 @@ int eva_closed_loop(void)
     x.elapsed_us = (uint16_t)Frama_C_interval(0, 65535);
     x.inop_readback = (uint8_t)Frama_C_interval(0, 255);
     x.faults_readback = (uint8_t)Frama_C_interval(0, 255);
-    abs_exec_step(&exec, &unit, &ap, &shadow, &fr, &x, &out);
+    out = abs_exec_step(&exec, &unit, &ap, &shadow, &fr, &x);
     plant_inputs_t u = {hwio_valve_command_pa(&sc, out.valve_dac), 0, 0.0};
     double dt = sc.sim.control_period_s / (double)sc.sim.plant_substeps;
     plant_aux_t aux;

@@ -6,9 +6,12 @@
 #include "abs_exec.h"
 
 /* SR-24: every field of the table compared, expanded from its rows so
- * that a parameter added to the table is compared without an edit here. */
-#define ABS_SAME_IO(g, f, ...) &&(a->io.f == b->io.f)
-#define ABS_SAME_PARAM(g, f, ...) &&(a->f == b->f)
+ * that a parameter added to the table is compared without an edit here.
+ * A count of the fields that differ rather than a chain of &&: one
+ * expression with no branch per field (each branch would be a dead-code
+ * smoke test of its own for the proof), and the same time whatever differs. */
+#define ABS_DIFF_IO(g, f, ...) +(uint32_t)(a->io.f != b->io.f)
+#define ABS_DIFF_PARAM(g, f, ...) +(uint32_t)(a->f != b->f)
 
 /*@ requires \valid_read(a) && \valid_read(b);
     assigns \nothing;
@@ -17,8 +20,8 @@
 */
 static uint8_t params_same(const abs_params_t *a, const abs_params_t *b)
 {
-    const int same = 1 ABS_IO_TABLE(ABS_SAME_IO) ABS_PARAM_TABLE(ABS_SAME_PARAM);
-    return (same != 0) ? 1u : 0u;
+    const uint32_t differ = 0u ABS_IO_TABLE(ABS_DIFF_IO) ABS_PARAM_TABLE(ABS_DIFF_PARAM);
+    return (differ == 0u) ? 1u : 0u;
 }
 
 /* SR-23 */
@@ -35,7 +38,7 @@ static uint8_t frame_late(uint16_t elapsed_us, uint16_t period_us)
 /* SR-23, SR-24: the pass-through demand, as the core computes it (the
  * lower usable pedal channel under its latches): it needs no parameter */
 /*@ requires \valid_read(s) && \valid_read(in);
-    requires abs_pedal_state_ok(s);
+    requires abs_core_pedals_ok(s);
     assigns \nothing;
     ensures \result == abs_demand_of(in, s) && \result <= ABS_DAC_MAX;
 */
@@ -72,9 +75,9 @@ void abs_exec_init(abs_exec_t *e)
 /*@ requires \valid(s) && \valid_read(p) && \valid_read(in) && \valid(out);
     requires \separated(s, p, in, out);
     requires abs_params_ok(p);
-    requires abs_state_ok(s);
+    requires abs_core_state_ok(s);
     assigns *s, *out;
-    ensures abs_state_ok(s);
+    ensures abs_core_state_ok(s) && abs_core_pedals_ok(s);
     ensures out->valve_dac == s->cmd_q8 / 256 && out->situation == s->situation;
     ensures 1 <= out->situation <= 10;
     ensures out->valve_dac <= \old(abs_demand_of(in, s));
@@ -85,9 +88,8 @@ static void run_core(abs_state_t *s, const abs_params_t *p, const abs_frame_t *i
     abs_step(s, p, in, out);
 }
 
-void abs_exec_step(abs_exec_t *e, abs_state_t *s, const abs_params_t *p,
-                   const abs_params_t *p_shadow, const abs_frame_t *in, const abs_exec_in_t *x,
-                   abs_output_t *out)
+abs_output_t abs_exec_step(abs_exec_t *e, abs_state_t *s, const abs_params_t *p,
+                           const abs_params_t *p_shadow, const abs_frame_t *in, const abs_exec_in_t *x)
 {
     /* every input read before the first store: the facts about *p, *x
      * and *in then need no argument that the stores to *e missed them */
@@ -121,38 +123,39 @@ void abs_exec_step(abs_exec_t *e, abs_state_t *s, const abs_params_t *p,
     const uint8_t params_dead =
         (e->params_dead == 1u || rc != ABS_PARAM_OK || same == 0u) ? 1u : 0u;
     const uint8_t wrap_dead = (e->wrap_dead == 1u || bad == ABS_WRAP_FAULT_PERIODS) ? 1u : 0u;
-
     const uint8_t failed = (timing_dead == 1u || params_dead == 1u || wrap_dead == 1u) ? 1u : 0u;
     const uint8_t unit_bit = (failed == 1u) ? (uint8_t)ABS_FAULT_UNIT : 0u;
+
+    abs_output_t r;
     if (timing_dead == 1u || params_dead == 1u) {
         /* the parameters in use may be invalid: not one of them is read */
-        out->valve_dac = demand;
-        out->situation = ABS_SIT_INCREASE;
-        out->faults = (uint8_t)(last_faults % ABS_FAULT_UNIT + unit_bit);
-        out->antiskid_inop = 1u;
+        r.valve_dac = demand;
+        r.situation = ABS_SIT_INCREASE;
+        r.faults = (uint8_t)(last_faults % ABS_FAULT_UNIT + unit_bit);
+        r.antiskid_inop = 1u;
     } else if (late == 1u) {
         /* the counts span the wrong time: the core keeps its state */
-        out->valve_dac = (last_valve <= demand) ? last_valve : demand;
-        out->situation = last_situation;
-        out->faults = (uint8_t)(last_faults % ABS_FAULT_UNIT + unit_bit);
-        out->antiskid_inop = (failed == 1u) ? 1u : last_inop;
+        r.valve_dac = (last_valve <= demand) ? last_valve : demand;
+        r.situation = last_situation;
+        r.faults = (uint8_t)(last_faults % ABS_FAULT_UNIT + unit_bit);
+        r.antiskid_inop = (failed == 1u) ? 1u : last_inop;
     } else {
-        run_core(s, p, in, out);
-        /* stores after the core's only where they change something: each
-         * costs the proof a frame argument for the core's state */
-        if (failed == 1u) {
-            out->faults = (uint8_t)(out->faults + ABS_FAULT_UNIT);
-            out->antiskid_inop = 1u;
-        }
+        abs_output_t core;
+        run_core(s, p, in, &core);
+        r.valve_dac = core.valve_dac;
+        r.situation = core.situation;
+        r.faults = (uint8_t)(core.faults + unit_bit);
+        r.antiskid_inop = (failed == 1u) ? 1u : core.antiskid_inop;
     }
     e->late_level = level;
     e->wrap_bad = bad;
     e->timing_dead = timing_dead;
     e->params_dead = params_dead;
     e->wrap_dead = wrap_dead;
-    e->last_valve = out->valve_dac;
-    e->last_situation = out->situation;
-    e->last_faults = out->faults;
-    e->last_inop = out->antiskid_inop;
+    e->last_valve = r.valve_dac;
+    e->last_situation = r.situation;
+    e->last_faults = r.faults;
+    e->last_inop = r.antiskid_inop;
     e->known = 1u;
+    return r;
 }

@@ -84,20 +84,23 @@ typedef struct abs_exec {
 void abs_exec_init(abs_exec_t *e);
 
 /* One control period of the unit: the executive's checks around abs_step,
- * with *p the parameters in use and *p_shadow their second copy. Neither
- * need be valid (that is what SR-24 checks); the core's state is, until
- * a core failure hands the brakes to the crew (then only the pedal
- * latches are read, for the demand). */
+ * with *p the parameters in use and *p_shadow their second copy; the
+ * output. Neither copy need be valid (that is what SR-24 checks); the
+ * core's state is, until a core failure hands the brakes to the crew
+ * (then only its pedal latches are read, for the demand). The output is
+ * returned by value: the executive's own outputs (a held frame, the
+ * pass-through) then never share memory with the core's state, whose
+ * invariant needs no argument that they missed it. */
 /*@ requires \valid(e) && \valid(s) && \valid_read(p) && \valid_read(p_shadow) && \valid_read(in) &&
-             \valid_read(x) && \valid(out);
-    requires \separated(e, s, p, in, x, out) && \separated(p_shadow, e, s, out);
+             \valid_read(x);
+    requires \separated(e, s, p, in, x) && \separated(p_shadow, e, s);
     requires abs_exec_ok(e);
-    requires abs_pedal_state_ok(s);
-    requires !abs_exec_core_failed(e) ==> abs_state_ok(s);
-    assigns *e, *s, *out;
+    requires abs_core_pedals_ok(s);
+    requires !abs_exec_core_failed(e) ==> abs_core_state_ok(s);
+    assigns *e, *s;
     ensures abs_exec_ok(e);
-    ensures abs_pedal_state_ok(s);
-    ensures SR_09_state_invariant: !abs_exec_core_failed(e) ==> abs_state_ok(s);
+    ensures abs_core_pedals_ok(s);
+    ensures SR_09_state_invariant: !abs_exec_core_failed(e) ==> abs_core_state_ok(s);
     ensures SR_23_late_count: e->late_level ==
               abs_leak(abs_frame_late(\old(x->elapsed_us), \old(p->io.period_us)), \old(e->late_level),
                        ABS_LATE_CHARGE, ABS_LATE_FAULT_LEVEL);
@@ -112,28 +115,27 @@ void abs_exec_init(abs_exec_t *e);
     ensures SR_25_declared: e->wrap_dead == 1 <==>
               (\old(e->wrap_dead) == 1 || e->wrap_bad == ABS_WRAP_FAULT_PERIODS);
     ensures SR_23_SR_24_manual_braking: abs_exec_core_failed(e) ==>
-              out->valve_dac == \old(abs_demand_of(in, s)) && out->situation == ABS_SIT_INCREASE &&
-              out->antiskid_inop == 1;
+              \result.valve_dac == \old(abs_demand_of(in, s)) && \result.situation == ABS_SIT_INCREASE &&
+              \result.antiskid_inop == 1;
     ensures SR_23_late_held: !abs_exec_core_failed(e) &&
               abs_frame_late(\old(x->elapsed_us), \old(p->io.period_us)) == 1 ==>
               s->head == \old(s->head) && s->cmd_q8 == \old(s->cmd_q8) &&
-              out->situation == \old(e->last_situation) &&
-              out->valve_dac == (\old(e->last_valve) <= \old(abs_demand_of(in, s))
+              \result.situation == \old(e->last_situation) &&
+              \result.valve_dac == (\old(e->last_valve) <= \old(abs_demand_of(in, s))
                                    ? \old(e->last_valve) : \old(abs_demand_of(in, s)));
     ensures SR_23_core_ran: !abs_exec_core_failed(e) &&
               abs_frame_late(\old(x->elapsed_us), \old(p->io.period_us)) == 0 ==>
-              out->valve_dac == s->cmd_q8 / 256 && out->situation == s->situation;
-    ensures SR_25_annunciated: abs_exec_failed(e) ==> out->antiskid_inop == 1;
-    ensures SR_23_SR_24_SR_25_unit_bit: abs_fault_set(out->faults, ABS_FAULT_UNIT) <==> abs_exec_failed(e);
-    ensures SR_02_not_above_demand: out->valve_dac <= \old(abs_demand_of(in, s));
-    ensures SR_01_no_demand_no_brake: \old(abs_demand_of(in, s)) == 0 ==> out->valve_dac == 0;
-    ensures SR_09_one_situation: 1 <= out->situation <= 10;
-    ensures SR_25_recorded: e->known == 1 && e->last_valve == out->valve_dac &&
-              e->last_situation == out->situation && e->last_faults == out->faults &&
-              e->last_inop == out->antiskid_inop;
+              \result.valve_dac == s->cmd_q8 / 256 && \result.situation == s->situation;
+    ensures SR_25_annunciated: abs_exec_failed(e) ==> \result.antiskid_inop == 1;
+    ensures SR_23_SR_24_SR_25_unit_bit: abs_fault_set(\result.faults, ABS_FAULT_UNIT) <==> abs_exec_failed(e);
+    ensures SR_02_not_above_demand: \result.valve_dac <= \old(abs_demand_of(in, s));
+    ensures SR_01_no_demand_no_brake: \old(abs_demand_of(in, s)) == 0 ==> \result.valve_dac == 0;
+    ensures SR_09_one_situation: 1 <= \result.situation <= 10;
+    ensures SR_25_recorded: e->known == 1 && e->last_valve == \result.valve_dac &&
+              e->last_situation == \result.situation && e->last_faults == \result.faults &&
+              e->last_inop == \result.antiskid_inop;
 */
-void abs_exec_step(abs_exec_t *e, abs_state_t *s, const abs_params_t *p,
-                   const abs_params_t *p_shadow, const abs_frame_t *in, const abs_exec_in_t *x,
-                   abs_output_t *out);
+abs_output_t abs_exec_step(abs_exec_t *e, abs_state_t *s, const abs_params_t *p,
+                           const abs_params_t *p_shadow, const abs_frame_t *in, const abs_exec_in_t *x);
 
 #endif /* SKIDPROOF_ABS_EXEC_H */

@@ -82,7 +82,7 @@ static int answer(unit_session_t *u, const abs_params_t *base, const hil_msg_t *
         if (!u->ready) {
             return HIL_ERR_UNEXPECTED; /* no accepted HELLO yet */
         }
-        abs_exec_step(&u->e, &u->s, &u->p, &u->p_shadow, &req->frame, &req->exec, &rep->out);
+        rep->out = abs_exec_step(&u->e, &u->s, &u->p, &u->p_shadow, &req->frame, &req->exec);
         abs_retain(&u->s, &u->kept);
         rep->type = HIL_MSG_OUTPUT;
         rep->view.decel_mmps2 = u->s.decel_mmps2;

@@ -291,7 +291,7 @@ static int unit_period(sim_run_ctx_t *c, char *err, size_t len)
             }
             abs_exec_init(&c->exec);
         }
-        abs_exec_step(&c->exec, &c->unit, &c->abs, &c->abs_shadow, &fr, &x, &c->out);
+        c->out = abs_exec_step(&c->exec, &c->unit, &c->abs, &c->abs_shadow, &fr, &x);
         abs_retain(&c->unit, &c->retained);
     } else if (sc->abs_unit == SIM_ABS_OFF) {
         c->out.valve_dac = hwio_pedal_to_dac(fr.pedal_adc);

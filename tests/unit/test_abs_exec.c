@@ -57,7 +57,7 @@ static const abs_output_t *exec_frame(exec_rig_t *k, abs_frame_t f, int healthy)
         k->x.inop_readback = k->r.out.antiskid_inop;
         k->x.faults_readback = k->r.out.faults;
     }
-    abs_exec_step(&k->e, &k->r.s, &k->r.p, &k->shadow, &f, &k->x, &k->r.out);
+    k->r.out = abs_exec_step(&k->e, &k->r.s, &k->r.p, &k->shadow, &f, &k->x);
     return &k->r.out;
 }
 
@@ -282,6 +282,23 @@ static void test_SR_24_latched_and_no_false_declaration(void **state)
     assert_int_equal(k.e.params_dead, 1u);
 }
 
+/* SR-24: both copies alike but outside SR-11's ranges (a loader that
+ * wrote a bad set twice): the range check declares it, the comparison
+ * alone would not. */
+static void test_SR_24_both_copies_out_of_range(void **state)
+{
+    (void)state;
+    exec_rig_t k;
+    exec_rollout(&k);
+    k.r.p.decel_exit_mmps2 = k.r.p.decel_enter_mmps2; /* exit must stay below enter */
+    k.shadow = k.r.p;
+    assert_int_not_equal(abs_params_check(&k.r.p), ABS_PARAM_OK);
+    const abs_output_t *o = exec_frame(&k, frame_at(&k.r, 58.2, 60.0, 1023u), 1);
+    assert_int_equal(k.e.params_dead, 1u);
+    assert_int_equal(o->antiskid_inop, 1u);
+    assert_int_equal(o->situation, ABS_SIT_INCREASE);
+}
+
 /* SR-23, SR-24, SR-21: the pass-through demand is the core's: the lower
  * usable channel, a latched, open or over-range channel left out. */
 static void test_SR_24_passthrough_demand_channels(void **state)
@@ -432,6 +449,7 @@ int main(void)
         cmocka_unit_test(test_SR_23_sparse_late_frames_ridden_through),
         cmocka_unit_test(test_SR_24_every_parameter_compared),
         cmocka_unit_test(test_SR_24_latched_and_no_false_declaration),
+        cmocka_unit_test(test_SR_24_both_copies_out_of_range),
         cmocka_unit_test(test_SR_24_passthrough_demand_channels),
         cmocka_unit_test(test_SR_25_lost_fault_word_raises_inop),
         cmocka_unit_test(test_SR_25_inop_line_disagreement),

@@ -145,6 +145,21 @@ static void track_inside(sys_sample_t *s, double t)
     if (t >= 1.0 && t < 1.28) { s->brake_pressure_pa = 11.5e6; }
 }
 
+/* the same, annunciated by inop raised at 1.28 s (the fault word not
+ * received, SR-25) */
+static void track_lost_inop(sys_sample_t *s, double t)
+{
+    track_lost(s, t);
+    if (t >= 1.28) { s->antiskid_inop = 1u; }
+}
+/* inop on from the start (antiskid selected off, abs = off): it says
+ * nothing about the disagreement */
+static void track_lost_inop_before(sys_sample_t *s, double t)
+{
+    track_lost(s, t);
+    s->antiskid_inop = 1u;
+}
+
 static void test_SYS_10_pressure_not_following_command(void **state)
 {
     (void)state;
@@ -152,6 +167,8 @@ static void test_SYS_10_pressure_not_following_command(void **state)
     assert_true(run(track_lost, 3.0) & bit);
     assert_false(run(track_lost_declared, 3.0) & bit);
     assert_true(run(track_lost_late, 3.0) & bit);
+    assert_false(run(track_lost_inop, 3.0) & bit);
+    assert_true(run(track_lost_inop_before, 3.0) & bit);
     assert_false(run(track_inside, 3.0) & bit);
     assert_false(run(none, 3.0) & bit);
 }
