@@ -78,10 +78,13 @@ PROOF_controller_FLAGS := -cpp-extra-args="-Isrc/controller -Ispec"
 # otherwise gave that lane's slot to lemmas): with SR-17's frozen reading
 # and SR-22 the lanes were state + lemmas 365 s against stages + init +
 # rest 440 s.
-PROOF_controller_PARTS := state stages init rest monitors lemmas
+PROOF_controller_PARTS := state stages init rest monitors exec lemmas
 PROOF_controller_NOLET := decide_command decide_mode validate_inputs decide_recovery
 PROOF_controller_STATE := store_state abs_step measure_speeds nose_monitor
 PROOF_controller_MONITORS := pressure_monitor
+PROOF_controller_EXEC   := abs_exec_step abs_exec_init run_core core_state_folded params_same frame_late demand_of \
+                           latches_next wrap_mismatch output_without_core output_with_core \
+                           abs_params_check
 PROOF_controller_INIT  := abs_init check_params derive_constants reset_dynamic \
                           check_io speed_params_ok check_thresholds in_range_u32 max_pulses \
                           speed_scale_q8 rate_q8 decel_k press_scale scaling_fits quant_fits \
@@ -92,9 +95,10 @@ PROOF_controller_stages_FLAGS := -wp-fct $(call comma_list,$(PROOF_controller_NO
 PROOF_controller_state_FLAGS  := -wp-fct $(call comma_list,$(PROOF_controller_STATE))
 PROOF_controller_init_FLAGS   := -wp-fct $(call comma_list,$(PROOF_controller_INIT))
 PROOF_controller_monitors_FLAGS := -wp-fct $(call comma_list,$(PROOF_controller_MONITORS))
+PROOF_controller_exec_FLAGS  := -wp-fct $(call comma_list,$(PROOF_controller_EXEC))
 PROOF_controller_rest_FLAGS   := -wp-skip-fct $(call comma_list,$(PROOF_controller_NOLET) \
                                  $(PROOF_controller_STATE) $(PROOF_controller_INIT) \
-                                 $(PROOF_controller_MONITORS))
+                                 $(PROOF_controller_MONITORS) $(PROOF_controller_EXEC))
 # a function selection (-wp-fct or -wp-skip-fct) leaves the lemmas out
 PROOF_controller_lemmas_FLAGS := -wp-prop=@lemma
 
