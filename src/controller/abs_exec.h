@@ -36,6 +36,7 @@
 
 #include <stdint.h>
 
+#include "abs_exec_in.h"
 #include "abs_unit.h"
 
 /* SR-23: one late frame charges the leaky count by ABS_LATE_CHARGE, each

@@ -60,16 +60,6 @@ typedef struct abs_frame {
     uint16_t pedal_b_adc;        /* 0..1023, the same pedal's transducer B (SR-21) */
 } abs_frame_t;
 
-/* Inputs of the unit's executive (abs_exec.h, SR-23, SR-25), sampled with
- * abs_frame_t: the sample timer, and the wrap-around of the annunciation
- * discretes (the aircraft side's reading of what the unit drove in the last
- * period). The control law never reads them. */
-typedef struct abs_exec_in {
-    uint16_t elapsed_us;     /* us since the last frame's sample, saturating at 65535 */
-    uint8_t inop_readback;   /* the antiskid_inop line as the aircraft side reads it */
-    uint8_t faults_readback; /* the fault word as the aircraft side reads it */
-} abs_exec_in_t;
-
 /* Fault discretes (bit mask in abs_output_t.faults). */
 #define ABS_FAULT_WHEEL_SENSOR 0x01u    /* main-wheel count out of range */
 #define ABS_FAULT_NOSE_SENSOR 0x02u     /* reference (nose) count out of range / invalid */

@@ -21,6 +21,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "abs_exec_in.h"
 #include "abs_frame.h"
 
 #define HIL_MAGIC0 0x53u /* 'S' */

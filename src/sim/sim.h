@@ -14,6 +14,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "abs_exec_in.h"
 #include "abs_frame.h"
 #include "energy.h"
 #include "scenario.h"

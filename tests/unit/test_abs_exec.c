@@ -365,6 +365,14 @@ static void test_SR_25_lost_fault_word_raises_inop(void **state)
     assert_int_equal(k.e.wrap_bad, ABS_WRAP_FAULT_PERIODS);
     assert_int_equal(k.e.timing_dead + k.e.params_dead, 0u);
     assert_int_equal(k.r.s.modulating, 1u);
+    /* a late frame after the declaration keeps both annunciations */
+    k.x.elapsed_us = 4000u;
+    abs_frame_t f = frame_at(&k.r, 58.2, 60.0, 1023u);
+    f.brake_pressure_adc = 0u;
+    const abs_output_t *o = exec_frame(&k, f, 0);
+    assert_int_equal(o->antiskid_inop, 1u);
+    assert_int_equal(o->faults, ABS_FAULT_BRAKE_PRESSURE | ABS_FAULT_UNIT);
+    assert_int_equal(k.e.timing_dead, 0u);
 }
 
 /* SR-25: the inop line stuck off while the unit drives it (disarmed:
