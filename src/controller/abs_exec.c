@@ -211,8 +211,8 @@ abs_output_t abs_exec_step(abs_exec_t *e, abs_state_t *s, const abs_params_t *p,
     /* every input read before the first store: the facts about *p, *x
      * and *in then need no argument that the stores to *e missed them */
     const uint8_t late = frame_late(x->elapsed_us, p->io.period_us);
-    /* the ranges of SR-11 again (what the core's proof assumes of *p),
-     * and the second copy (a change inside the ranges) */
+    /* the ranges abs_init checks again (what the core's proof assumes of
+     * *p), and the second copy (a change inside the ranges) */
     const int rc = abs_params_check(p);
     const uint8_t same = params_same(p, p_shadow);
     const uint8_t intact = (rc == ABS_PARAM_OK && same == 1u) ? 1u : 0u;
