@@ -277,6 +277,9 @@ const key_desc_t scenario_keys[] = {
     KD("faults", "inop_stuck_on_time_s", offsetof(scenario_file_t, sc.faults.inop_stuck_on_time_s), "s", -1, 1000, "the antiskid-inop annunciation reads on from this time, whatever the unit drives (FM-40: a false annunciation; < 0 = never)"),
     KD("faults", "param_corrupt_time_s", offsetof(scenario_file_t, sc.faults.param_corrupt_time_s), "s", -1, 1000, "one field of the unit's parameter memory (RAM) is corrupted at the first control period at or after this time: param_corrupt_row's field XOR param_corrupt_xor (FM-37; < 0 = never)"),
     KD("faults", "fault_discretes_stuck_time_s", offsetof(scenario_file_t, sc.faults.fault_discretes_stuck_time_s), "s", -1, 1000, "the fault discretes read fault_discretes_stuck_value at the aircraft from this time, whatever the unit drives (FM-41 stuck; < 0 = never)"),
+    KD("faults", "pedal_noise_time_s", offsetof(scenario_file_t, sc.faults.pedal_noise_time_s), "s", -1, 1000, "pedal transducer A reads uniform noise of +-pedal_noise_counts about its count from this time (FM-16; < 0 = never)"),
+    KD("faults", "pedal_overrange_time_s", offsetof(scenario_file_t, sc.faults.pedal_overrange_time_s), "s", -1, 1000, "pedal transducer A's ADC word reads pedal_overrange_count, above the 10-bit range, from this time (FM-17; < 0 = never)"),
+    KD("faults", "abs_switch_invalid_time_s", offsetof(scenario_file_t, sc.faults.abs_switch_invalid_time_s), "s", -1, 1000, "the antiskid switch byte reads abs_switch_invalid_value, neither off nor armed, from this time (FM-23; < 0 = never)"),
     KI("faults", "fault_seed", offsetof(scenario_file_t, sc.fault_params.fault_seed), "-", 0, 999999999, "seed of the random fault models (dropout gaps, spurious pulses)"),
     KD("faults", "main_sensor_dropout_s", offsetof(scenario_file_t, sc.fault_params.main_sensor_dropout_s), "s", 1e-5, 1, "length of one dropout of the main-wheel sensor signal"),
     KD("faults", "main_sensor_dropout_gap_s", offsetof(scenario_file_t, sc.fault_params.main_sensor_dropout_gap_s), "s", 1e-4, 100, "mean time with the signal present between two dropouts (exponentially distributed)"),
@@ -295,6 +298,9 @@ const key_desc_t scenario_keys[] = {
     KI("faults", "param_corrupt_row", offsetof(scenario_file_t, sc.fault_params.param_corrupt_row), "-", 0, 37, "the corrupted parameter: its row in abs_param_table.h, 0-based (14 = decel_enter_mmps2; `skidproof keys` lists the [abs] keys in that order)"),
     KI("faults", "param_corrupt_xor", offsetof(scenario_file_t, sc.fault_params.param_corrupt_xor), "-", 1, 65535, "the bits flipped in that field (32768 makes the default decel_enter of 40 m/s^2 7.2 m/s^2, inside the accepts: every braking deceleration then reads as a skid)"),
     KI("faults", "fault_discretes_stuck_value", offsetof(scenario_file_t, sc.fault_params.fault_discretes_stuck_value), "-", 0, 255, "the word the stuck fault discretes read (each bit one line)"),
+    KI("faults", "pedal_noise_counts", offsetof(scenario_file_t, sc.fault_params.pedal_noise_counts), "-", 1, 1023, "amplitude of the pedal noise, ADC counts (100 is 12 % of the 819-count span, above SR-21's 81-count disagreement tolerance)"),
+    KI("faults", "pedal_overrange_count", offsetof(scenario_file_t, sc.fault_params.pedal_overrange_count), "-", 1024, 65535, "the word the over- ADC reads (a stuck bit above the ten the converter drives)"),
+    KI("faults", "abs_switch_invalid_value", offsetof(scenario_file_t, sc.fault_params.abs_switch_invalid_value), "-", 2, 255, "the byte the antiskid switch reads while invalid"),
     /* END GENERATED ROWS */
 };
 

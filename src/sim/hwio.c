@@ -68,6 +68,22 @@ static double transducer_pa(const scenario_t *sc, double true_pa, double t_s)
     return true_pa + fp->pressure_offset_pa + fp->pressure_drift_paps * (t_s - onset);
 }
 
+/* FM-16: transducer A's count with uniform noise of +-amplitude counts
+ * (xorshift64*, its own stream, so that it shifts no other model's draws). */
+static uint16_t pedal_noisy(hwio_state_t *h, const scenario_t *sc, uint16_t count)
+{
+    if (h->noise_rng == 0u) {
+        h->noise_rng = 0x9E3779B97F4A7C15ull ^ (uint64_t)(sc->fault_params.fault_seed + 1);
+    }
+    h->noise_rng ^= h->noise_rng >> 12;
+    h->noise_rng ^= h->noise_rng << 25;
+    h->noise_rng ^= h->noise_rng >> 27;
+    const double u = (double)((h->noise_rng * 0x2545F4914F6CDD1Dull) >> 11) / 9007199254740992.0;
+    const int a = sc->fault_params.pedal_noise_counts;
+    const long v = (long)count + (long)floor((2.0 * u - 1.0) * a + 0.5);
+    return (uint16_t)(v < 0 ? 0 : (v > (long)ABS_ADC_MAX ? (long)ABS_ADC_MAX : v));
+}
+
 void hwio_sample(hwio_state_t *h, const scenario_t *sc, const plant_state_t *s,
                  double main_stroke_m, double pedal_fraction, double t_s, abs_frame_t *out)
 {
@@ -94,6 +110,12 @@ void hwio_sample(hwio_state_t *h, const scenario_t *sc, const plant_state_t *s,
      * circuit reads 0, below it (the input is pulled down) */
     const uint16_t pedal = hwio_pedal_adc(pedal_fraction);
     out->pedal_adc = reading(pedal, l->pedal_adc, f->pedal_open_time_s, f->pedal_stuck_time_s, t_s);
+    if (hwio_fault_active(f->pedal_noise_time_s, t_s)) {
+        out->pedal_adc = pedal_noisy(h, sc, out->pedal_adc);
+    }
+    if (hwio_fault_active(f->pedal_overrange_time_s, t_s)) {
+        out->pedal_adc = (uint16_t)sc->fault_params.pedal_overrange_count;
+    }
     out->pedal_b_adc =
         reading(pedal, l->pedal_b_adc, f->pedal_b_open_time_s, f->pedal_b_stuck_time_s, t_s);
     uint8_t wow = main_stroke_m > sc->io.wow_stroke_m ? 1u : 0u;
@@ -114,6 +136,11 @@ void hwio_sample(hwio_state_t *h, const scenario_t *sc, const plant_state_t *s,
          (sc->io.abs_switch && !hwio_fault_active(f->abs_switch_off_time_s, t_s)))
             ? 1u
             : 0u;
+    if (hwio_fault_active(f->abs_switch_invalid_time_s, t_s)) {
+        /* e.g. the two poles of the switch disagree: neither off nor armed */
+        const int v = sc->fault_params.abs_switch_invalid_value;
+        out->abs_switch = (uint8_t)(v < 2 ? 2 : (v > 255 ? 255 : v));
+    }
     h->last = *out;
 }
 

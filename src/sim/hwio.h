@@ -21,6 +21,7 @@ typedef struct hwio_state {
     double main_frac;       /* fractional pulse carried to the next period, [0, 1) */
     double nose_frac;
     abs_frame_t last;       /* the frame of the last period (what "stuck" faults hold) */
+    uint64_t noise_rng;     /* pedal-noise generator (FM-16), seeded from fault_seed at first use */
 } hwio_state_t;
 
 /* Whether a fault with onset fail_time_s (< 0 = never) is active at t_s. */

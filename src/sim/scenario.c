@@ -53,6 +53,9 @@ void scenario_default(scenario_t *sc)
     sc->fault_params.param_corrupt_row = 14;
     sc->fault_params.param_corrupt_xor = 32768;
     sc->fault_params.fault_discretes_stuck_value = 255;
+    sc->fault_params.pedal_noise_counts = 100;
+    sc->fault_params.pedal_overrange_count = 2047;
+    sc->fault_params.abs_switch_invalid_value = 2;
 
     abs_io_config_t io;
     (void)scenario_io_config(sc, &io); /* defaults always fit */

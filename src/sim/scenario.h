@@ -87,6 +87,9 @@ typedef struct sim_faults {
     double inop_stuck_on_time_s;      /* the antiskid-inop annunciation reads on from this time, whatever the unit drives (FM-40: a false annunciation; < 0 = never); default -1 */
     double param_corrupt_time_s;      /* one field of the unit's parameter memory (RAM) is corrupted at the first control period at or after this time: param_corrupt_row's field XOR param_corrupt_xor (FM-37; < 0 = never); default -1 */
     double fault_discretes_stuck_time_s; /* the fault discretes read fault_discretes_stuck_value at the aircraft from this time, whatever the unit drives (FM-41 stuck; < 0 = never); default -1 */
+    double pedal_noise_time_s;        /* pedal transducer A reads uniform noise of +-pedal_noise_counts about its count from this time (FM-16; < 0 = never); default -1 */
+    double pedal_overrange_time_s;    /* pedal transducer A's ADC word reads pedal_overrange_count, above the 10-bit range, from this time (FM-17; < 0 = never); default -1 */
+    double abs_switch_invalid_time_s; /* the antiskid switch byte reads abs_switch_invalid_value, neither off nor armed, from this time (FM-23; < 0 = never); default -1 */
 } sim_faults_t;
 
 /* Magnitudes, durations and the seed of the fault models of sim_faults_t
@@ -113,6 +116,9 @@ typedef struct sim_fault_params {
     int param_corrupt_row;            /* the corrupted parameter: its row in abs_param_table.h, 0-based (14 = decel_enter_mmps2; `skidproof keys` lists the [abs] keys in that order); default 14; range 0..37 */
     int param_corrupt_xor;            /* the bits flipped in that field (32768 makes the default decel_enter of 40 m/s^2 7.2 m/s^2, inside the range abs_init accepts: every braking deceleration then reads as a skid); default 32768; range 1..65535 */
     int fault_discretes_stuck_value;  /* the word the stuck fault discretes read (each bit one line); default 255; range 0..255 */
+    int pedal_noise_counts;           /* amplitude of the pedal noise, ADC counts (100 is 12 % of the 819-count span, above SR-21's 81-count disagreement tolerance); default 100; range 1..1023 */
+    int pedal_overrange_count;        /* the word the over-range pedal ADC reads (a stuck bit above the ten the converter drives); default 2047; range 1024..65535 */
+    int abs_switch_invalid_value;     /* the byte the antiskid switch reads while invalid; default 2; range 2..255 */
 } sim_fault_params_t;
 
 /* Every field of sim_faults_t (fault_onset, the FMEA grid); the static
@@ -129,7 +135,8 @@ typedef struct sim_fault_params {
     X(brake_leak_time_s) X(pedal_b_stuck_time_s) X(pedal_b_open_time_s)                   \
     X(pressure_offset_time_s) X(abs_switch_stuck_armed_time_s) X(valve_dac_stuck_time_s)  \
     X(fault_discretes_lost_time_s) X(inop_stuck_on_time_s) X(param_corrupt_time_s)         \
-    X(fault_discretes_stuck_time_s)
+    X(fault_discretes_stuck_time_s) X(pedal_noise_time_s) X(pedal_overrange_time_s)        \
+    X(abs_switch_invalid_time_s)
 
 /* One run. Fault and pedal times are run times (s since start) unless noted. */
 typedef struct scenario {
