@@ -16,7 +16,7 @@
 #                              scenario_ini 20k/s)
 # Crashes land in fuzz/crashes/NAME/ (artifact prefix, not committed); curated
 # reproducers of open defects are kept in fuzz/repro/NAME/ (see its README).
-FUZZ_NAMES    := scenario_ini abs_step plant_step writers hil_codec
+FUZZ_NAMES    := scenario_ini abs_step abs_exec plant_step writers hil_codec
 FUZZ_CC       ?= clang-19
 FUZZ_BUILD    := $(BUILD)/fuzz
 FUZZ_WORK     := $(BUILD)/fuzz-work
