@@ -39,6 +39,7 @@
 #include "param_fault.h"
 #include "../common/fuzz_attr.h"
 #include "../common/fuzz_bytes.h"
+#include "../common/fuzz_io.h"
 
 /* Periods per input (as the abs_step harness: enough for the leaky count
  * to reach its level several times over). */
@@ -86,17 +87,6 @@ static unsigned demand_of(const abs_state_t *s, const abs_frame_t *f)
     return c <= ABS_PEDAL_ZERO_ADC ? 0u : (c - ABS_PEDAL_ZERO_ADC) * ABS_PEDAL_DAC_PER_COUNT;
 }
 
-static void default_io(abs_io_config_t *io)
-{
-    io->period_us = 2000u;
-    io->wheel_pulses_per_rev = 4096u;
-    io->wheel_radius_mm = 560u;
-    io->nose_pulses_per_rev = 4096u;
-    io->nose_radius_mm = 340u;
-    io->pressure_full_scale_kpa = 25000u;
-    io->supply_kpa = 20684u;
-}
-
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     fuzz_bytes_t b;
@@ -105,7 +95,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     static abs_state_t s;
     static abs_exec_t e;
     abs_io_config_t io;
-    default_io(&io);
+    fuzz_default_io(&io);
     abs_params_default(&p, &io);
     shadow = p;
     if (abs_init(&s, &p) != ABS_PARAM_OK) {

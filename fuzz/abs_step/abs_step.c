@@ -51,6 +51,7 @@
 #include "abs_unit.h"
 #include "../common/fuzz_attr.h"
 #include "../common/fuzz_bytes.h"
+#include "../common/fuzz_io.h"
 
 /* Periods per input; frames beyond them are ignored. The cost of an input
  * is its number of periods (each runs abs_step and the oracle), and at 512
@@ -71,18 +72,6 @@ static void fail(const char *what, unsigned step)
 {
     fprintf(stderr, "abs_step oracle violated at step %u: %s\n", step, what);
     abort();
-}
-
-/* The aircraft-like I/O of the default scenario. */
-static void default_io(abs_io_config_t *io)
-{
-    io->period_us = 2000u;
-    io->wheel_pulses_per_rev = 4096u;
-    io->wheel_radius_mm = 560u;
-    io->nose_pulses_per_rev = 4096u;
-    io->nose_radius_mm = 380u;
-    io->pressure_full_scale_kpa = 25000u;
-    io->supply_kpa = 20684u;
 }
 
 /* The parameter rows of src/controller/abs_param_table.h, interpreted at
@@ -521,7 +510,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     static abs_state_t s;
     abs_io_config_t io;
     const uint8_t mode = fb_u8(&b);
-    default_io(&io);
+    fuzz_default_io(&io);
     abs_params_default(&p, &io);
     switch (mode & 3u) {
     case 0u: break;                                       /* the default unit */
