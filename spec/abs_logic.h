@@ -56,11 +56,22 @@
     logic integer abs_spinup(integer wow, integer spun_up, integer since, integer timeout,
                              integer wheel, integer ref, integer speed, integer ratio_q10,
                              integer decel, integer accel, integer nose_rolling,
-                             integer wheel_failed) =
+                             integer wheel_failed, integer td_armed) =
       wow == 0 ? 0 :
-      (spun_up != 0 || since >= timeout || wheel_failed == 1 ||
+      (spun_up != 0 || (since >= timeout && td_armed == 0) || wheel_failed == 1 ||
        ((wheel >= speed || nose_rolling == 1) && wheel * 1024 >= ratio_q10 * ref && decel >= -accel)
          ? 1 : 0);
+
+    // SR-26: touchdown protection armed by an air reading, disarmed on the
+    // ground by a rolling wheel (the main wheel at spinup_speed, or the nose
+    // wheel turning): the wheels' own ground indication
+    logic integer abs_td_armed(integer wow, integer last, integer wheel, integer speed,
+                               integer nose_rolling) =
+      wow == 0 ? 1 : (last == 1 && wheel < speed && nose_rolling == 0 ? 1 : 0);
+
+    // SR-26: a ground reading that no wheel has confirmed within the spin-up time
+    logic integer abs_wow_unconfirmed(integer td_armed, integer since, integer timeout) =
+      td_armed == 1 && since >= timeout ? 1 : 0;
 
     // SR-04: a usable nose-wheel speed at low_speed or faster (the nose wheel turns)
     logic integer abs_nose_rolling(integer nose_valid, integer nose_dead, integer nose, integer low) =

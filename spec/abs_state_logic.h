@@ -158,7 +158,8 @@
      abs_ring_ok(s) && abs_speeds_ok(s) &&                                                \
      (s)->cmd_q8 <= ABS_CMD_Q8_MAX && (s)->onset_dac <= ABS_DAC_MAX &&                    \
      (s)->reapply_target_dac <= ABS_DAC_MAX && (s)->hold_left <= (s)->hold_periods &&     \
-     (s)->wow <= 1 && (s)->spun_up <= 1 && (s)->decel_flag <= 1 && (s)->slip_flag <= 1 && \
+     (s)->wow <= 1 && (s)->spun_up <= 1 && (s)->td_armed <= 1 &&                           \
+     (s)->decel_flag <= 1 && (s)->slip_flag <= 1 &&                                         \
      (s)->lock_flag <= 1 && (s)->recovering <= 1 && (s)->modulating <= 1 &&               \
      1 <= (s)->situation <= 10 && abs_nose_ok(s) && abs_wheel_ok(s) && abs_fmea_ok(s) &&   \
      abs_jerk_ok(s) && abs_pedal_state_ok(s))

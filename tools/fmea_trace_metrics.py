@@ -69,10 +69,26 @@ import csv
 import json
 import math
 import os
+import re
 import sys
 
 DEFAULT_SUPPLY_PA = 20684271.0
-FAULT_NAMES = {1: "WHEEL", 2: "NOSE", 4: "PRESSURE", 8: "INPUT"}
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def fault_names():
+    """{bit: name} of the unit's fault word, from src/controller/abs_frame.h
+    (the one definition; ABS_FAULT_ALL is a mask, not a bit)."""
+    names = {}
+    with open(os.path.join(ROOT, "src", "controller", "abs_frame.h"), encoding="utf-8") as fp:
+        for line in fp:
+            m = re.match(r"#define ABS_FAULT_(\w+) 0x([0-9A-Fa-f]+)u", line)
+            if m and m.group(1) != "ALL":
+                names[int(m.group(2), 16)] = m.group(1)
+    return names
+
+
+FAULT_NAMES = fault_names()
 
 
 def read_ini(path):

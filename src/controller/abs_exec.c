@@ -45,10 +45,8 @@ static uint16_t demand_of(const abs_state_t *s, const abs_frame_t *in)
 {
     const uint16_t a = in->pedal_adc;
     const uint16_t b = in->pedal_b_adc;
-    const uint8_t a_ok =
-        (s->pedal_a_dead == 0u && a >= ABS_PEDAL_OPEN_ADC && a <= ABS_ADC_MAX) ? 1u : 0u;
-    const uint8_t b_ok =
-        (s->pedal_b_dead == 0u && b >= ABS_PEDAL_OPEN_ADC && b <= ABS_ADC_MAX) ? 1u : 0u;
+    const uint8_t a_ok = abs_pedal_channel_ok(a, s->pedal_a_dead);
+    const uint8_t b_ok = abs_pedal_channel_ok(b, s->pedal_b_dead);
     return abs_pedal_to_dac(abs_pedal_count(a, a_ok, b, b_ok));
 }
 

@@ -65,7 +65,7 @@ typedef struct abs_frame {
 #define ABS_FAULT_NOSE_SENSOR 0x02u     /* reference (nose) count out of range / invalid */
 #define ABS_FAULT_PRESSURE_SENSOR 0x04u /* pressure ADC saturated or out of range */
 #define ABS_FAULT_INPUT_RANGE 0x08u     /* WOW or ABS-switch discrete out of range */
-#define ABS_FAULT_WOW 0x10u             /* WOW discrete reads air with both wheels rolling (SR-19) */
+#define ABS_FAULT_WOW 0x10u             /* WOW discrete reads air with both wheels rolling (SR-19), or ground with neither (SR-26) */
 #define ABS_FAULT_BRAKE_PRESSURE 0x20u  /* brake pressure disagrees with the command: valve,
                                          * hydraulics or transducer (SR-17) */
 #define ABS_FAULT_PEDAL 0x40u           /* a pedal transducer open, or the two disagree (SR-21) */

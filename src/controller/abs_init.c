@@ -512,7 +512,7 @@ static void derive_nose_drop(abs_state_t *s, const abs_params_t *p)
             s->wheel_bad, s->wheel_dead, s->nose_same, s->wow_bad, s->wow_dead, s->press_bad,
             s->press_dead, s->wheel_same, s->wheel_seen, s->wheel_drop, s->wheel_jerk, s->nose_jerk,
             s->pedal_bad, s->pedal_dead, s->pedal_a_dead, s->pedal_b_dead, s->nose_rolled,
-            s->press_last_adc, s->press_freeze_dac, s->press_still;
+            s->press_last_adc, s->press_freeze_dac, s->press_still, s->td_armed;
     ensures \forall integer j; 0 <= j < ABS_RING_SIZE ==> s->wheel_ring[j] == 0 && s->nose_ring[j] == 0;
     ensures s->head == 0 && s->last_wheel_pulses == 0;
     ensures s->wheel_mmps == 0 && s->nose_mmps == 0 && s->ref_mmps == 0 && s->decel_mmps2 == 0;
@@ -528,6 +528,7 @@ static void derive_nose_drop(abs_state_t *s, const abs_params_t *p)
     ensures s->pedal_bad == 0 && s->pedal_dead == 0 && s->pedal_a_dead == 0 && s->pedal_b_dead == 0;
     ensures s->nose_rolled == 0;
     ensures s->press_last_adc == 0 && s->press_freeze_dac == 0 && s->press_still == 0;
+    ensures SR_26_powered_on_ground: s->td_armed == 0;
 */
 static void reset_dynamic(abs_state_t *s)
 {
@@ -581,6 +582,9 @@ static void reset_dynamic(abs_state_t *s)
     s->press_last_adc = 0u;
     s->press_freeze_dac = 0u;
     s->press_still = 0u;
+    /* SR-26: a unit powered on the ground (parked, or at the start of a take-off
+     * roll) has read no air: its spin-up timeout ends 2E as before */
+    s->td_armed = 0u;
 }
 
 /* SR-11: "invalid parameters are refused at init". */

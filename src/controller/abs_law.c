@@ -17,6 +17,11 @@ uint16_t abs_pedal_to_dac(uint16_t pedal_adc)
     return (uint16_t)((pedal_adc - ABS_PEDAL_ZERO_ADC) * ABS_PEDAL_DAC_PER_COUNT);
 }
 
+uint8_t abs_pedal_channel_ok(uint16_t count, uint8_t dead)
+{
+    return (dead == 0u && count >= ABS_PEDAL_OPEN_ADC && count <= ABS_ADC_MAX) ? 1u : 0u;
+}
+
 uint16_t abs_pedal_count(uint16_t a, uint8_t a_ok, uint16_t b, uint8_t b_ok)
 {
     if (a_ok == 1u && b_ok == 1u) {

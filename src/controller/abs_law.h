@@ -38,6 +38,16 @@
 */
 uint16_t abs_pedal_to_dac(uint16_t pedal_adc);
 
+/* A pedal channel in use: not latched out, and its count inside the live
+ * zero's range (below it the input is open, above it shorted). One
+ * definition for the core's pedal monitor and the executive's pass-through
+ * demand, so that both read the pedal alike. [SR-21] */
+/*@ assigns \nothing;
+    ensures SR_21_usable: \result == abs_pedal_usable(count, dead);
+    ensures \result == 1 ==> count <= ABS_ADC_MAX;
+*/
+uint8_t abs_pedal_channel_ok(uint16_t count, uint8_t dead);
+
 /* The demand count of the two pedal transducers: the lower of two usable
  * channels, the usable one, or the live zero's 0 when neither is. The lower,
  * not the higher: a channel frozen high would brake against the pilot, and

@@ -105,10 +105,8 @@ static void pedal_monitor(const abs_state_t *s, const abs_frame_t *in, abs_input
 {
     const uint16_t a = in->pedal_adc;
     const uint16_t b = in->pedal_b_adc;
-    const uint8_t a_ok =
-        (s->pedal_a_dead == 0u && a >= ABS_PEDAL_OPEN_ADC && a <= ABS_ADC_MAX) ? 1u : 0u;
-    const uint8_t b_ok =
-        (s->pedal_b_dead == 0u && b >= ABS_PEDAL_OPEN_ADC && b <= ABS_ADC_MAX) ? 1u : 0u;
+    const uint8_t a_ok = abs_pedal_channel_ok(a, s->pedal_a_dead);
+    const uint8_t b_ok = abs_pedal_channel_ok(b, s->pedal_b_dead);
     v->pedal_a_dead = (uint8_t)(1u - a_ok);
     v->pedal_b_dead = (uint8_t)(1u - b_ok);
     v->demand_dac = abs_pedal_to_dac(abs_pedal_count(a, a_ok, b, b_ok));
@@ -196,6 +194,7 @@ typedef struct abs_decision {
     uint16_t press_last_adc;   /* SR-17: this period's pressure count, as read */
     uint16_t press_freeze_dac; /* SR-17: the command when the count last changed */
     uint16_t press_still;      /* SR-17: unchanged counts since the command moved away, saturating */
+    uint8_t td_armed;          /* SR-26: WOW has read air and no wheel has rolled since */
 } abs_decision_t;
 
 /* Ranges of the decision record after each stage (macros, not predicates,
@@ -223,6 +222,7 @@ typedef struct abs_decision {
 
 #define abs_mode_ok(d)                                                                    \
     (0 <= (d)->ref_mmps <= ABS_SPEED_MAX && (d)->wow <= 1 && (d)->spun_up <= 1 &&         \
+     (d)->td_armed <= 1 &&                                                                \
      (d)->passthrough <= 1 &&                                                             \
      (d)->modulating == ((d)->spun_up == 1 && (d)->passthrough == 0 ? 1 : 0) &&           \
      (d)->lock_flag <= 1 && (d)->decel_flag <= 1 && (d)->slip_flag <= 1 &&                \
@@ -411,12 +411,19 @@ static void pressure_monitor(const abs_state_t *s, uint16_t adc, abs_inputs_t *v
  * holds the brakes released and the main wheel rolls with the nose wheel.
  * Without demand there is nothing to withhold, so a lift-off with the
  * wheels still turning is not counted. WOW fault, and the unit takes the
- * gear as on the ground (latched until abs_init). */
+ * gear as on the ground (latched until abs_init).
+ * SR-26: the opposite failure, a ground reading in the air, shows as a
+ * ground reading that no wheel confirms: after an air reading, spin-up
+ * time on the ground with neither wheel rolling (td_armed still set). A
+ * real touchdown spins the main wheel up within a few tenths of a second
+ * and the nose wheel within seconds, so this is the discrete (or both
+ * speed sensors): the same WOW fault, and touchdown protection keeps the
+ * brakes released until a wheel rolls (decide_mode). */
 /*@ requires \valid_read(s) && \valid_read(p) && \valid(v) && \valid(d);
     requires \separated(d, s) && \separated(d, p) && \separated(d, v) && \separated(v, s) &&
              \separated(v, p);
     requires 1 <= s->wow_dead_periods <= 20000 && s->wow_bad <= s->wow_dead_periods;
-    requires s->wow_dead <= 1 && s->nose_dead <= 1;
+    requires s->wow_dead <= 1 && s->nose_dead <= 1 && s->td_armed <= 1;
     requires v->wow <= 1 && v->wheel_valid <= 1 && v->nose_valid <= 1 && v->demand_dac <= ABS_DAC_MAX;
     requires 0 <= d->wheel_mmps <= ABS_SPEED_MAX && 0 <= d->nose_mmps <= ABS_SPEED_MAX;
     requires p->low_speed_mmps <= 30000 && p->spinup_ratio_q10 <= 1024;
@@ -429,8 +436,9 @@ static void pressure_monitor(const abs_state_t *s, uint16_t adc, abs_inputs_t *v
                                             p->spinup_ratio_q10),
                         s->wow_bad, s->wow_dead_periods);
     ensures SR_19_latched: s->wow_dead == 1 ==> d->wow_dead == 1;
-    ensures SR_19_declared: d->wow_dead == 1 <==>
-              (s->wow_dead == 1 || d->wow_bad == s->wow_dead_periods);
+    ensures SR_19_SR_26_declared: d->wow_dead == 1 <==>
+              (s->wow_dead == 1 || d->wow_bad == s->wow_dead_periods ||
+               abs_wow_unconfirmed(s->td_armed, s->since_wow, s->spinup_periods) == 1);
     ensures SR_19_ground: v->wow == (d->wow_dead == 1 ? 1 : \old(v->wow));
 */
 static void wow_monitor(const abs_state_t *s, const abs_params_t *p, abs_inputs_t *v,
@@ -446,7 +454,9 @@ static void wow_monitor(const abs_state_t *s, const abs_params_t *p, abs_inputs_
         d->wheel_mmps >= low && d->nose_mmps >= low && rolls_with_nose == 1u) {
         bad = (s->wow_bad < s->wow_dead_periods) ? (uint16_t)(s->wow_bad + 1u) : s->wow_bad;
     }
-    const uint8_t dead = (s->wow_dead == 1u || bad == s->wow_dead_periods) ? 1u : 0u;
+    const uint8_t unconfirmed = (s->td_armed == 1u && s->since_wow >= s->spinup_periods) ? 1u : 0u;
+    const uint8_t dead =
+        (s->wow_dead == 1u || bad == s->wow_dead_periods || unconfirmed == 1u) ? 1u : 0u;
     if (dead == 1u) {
         v->wow = 1u;
     }
@@ -661,8 +671,13 @@ static uint16_t next_since_wow(uint8_t wow, uint16_t since)
  * failure (SR-15) ends the wait: the failed sensor cannot show a spin-up,
  * and waiting would only withhold the crew's manual braking (FM-01: 3 s
  * after touchdown; after a warm restart that kept the failure, the
- * whole timeout again). */
-/*@ requires wow <= 1 && spun_up <= 1 && nose_rolling <= 1 && wheel_failed <= 1;
+ * whole timeout again). SR-26: the timeout ends the wait only when no air
+ * reading is pending confirmation (td_armed == 0: a unit powered on the
+ * ground, parked or at the start of a take-off roll). After an air reading
+ * only a rolling wheel does: a WOW that fails to ground in the air would
+ * otherwise pass the pedal through 3 s later and the aircraft would touch
+ * down on braked wheels (FM-19, FC-07). */
+/*@ requires wow <= 1 && spun_up <= 1 && nose_rolling <= 1 && wheel_failed <= 1 && td_armed <= 1;
     requires 0 <= wheel <= ABS_SPEED_MAX && 0 <= ref <= ABS_SPEED_MAX;
     requires ratio_q10 <= 1024 && speed_mmps <= 60000 && accel_mmps2 <= 200000;
     assigns \nothing;
@@ -672,12 +687,14 @@ static uint16_t next_since_wow(uint8_t wow, uint16_t since)
     ensures wow == 1 && wheel_failed == 1 ==> \result == 1;
     ensures SR_04_spinup_rule: \result == abs_spinup(wow, spun_up, since, timeout_periods, wheel, ref,
                                                      speed_mmps, ratio_q10, decel, accel_mmps2,
-                                                     nose_rolling, wheel_failed);
+                                                     nose_rolling, wheel_failed, td_armed);
+    ensures SR_26_no_timeout_armed: wow == 1 && spun_up == 0 && td_armed == 1 && wheel_failed == 0 &&
+              wheel < speed_mmps && nose_rolling == 0 ==> \result == 0;
 */
 static uint8_t spinup_latch(uint8_t wow, uint8_t spun_up, uint16_t since, uint16_t timeout_periods,
                             int32_t wheel, int32_t ref, uint32_t speed_mmps, uint16_t ratio_q10,
                             int32_t decel, uint32_t accel_mmps2, uint8_t nose_rolling,
-                            uint8_t wheel_failed)
+                            uint8_t wheel_failed, uint8_t td_armed)
 {
     if (wow == 0u) {
         return 0u;
@@ -686,7 +703,7 @@ static uint8_t spinup_latch(uint8_t wow, uint8_t spun_up, uint16_t since, uint16
      * ground speed: before the nose wheel turns, the reference is the wheel
      * itself, and braking a half spun-up wheel leaves a reference that a deep
      * skid on a low-friction runway drags down with it */
-    if (spun_up != 0u || since >= timeout_periods || wheel_failed != 0u ||
+    if (spun_up != 0u || (since >= timeout_periods && td_armed == 0u) || wheel_failed != 0u ||
         ((wheel >= (int32_t)speed_mmps || nose_rolling != 0u) &&
          wheel * 1024 >= (int32_t)ratio_q10 * ref && decel >= -(int32_t)accel_mmps2)) {
         return 1u;
@@ -1021,8 +1038,11 @@ static void wheel_monitor(const abs_state_t *s, const abs_params_t *p, const abs
     requires 0 <= d->ref_mmps <= ABS_SPEED_MAX;
     requires v->wow <= 1 && v->armed <= 1 && v->wheel_valid <= 1 && v->nose_valid <= 1;
     assigns d->since_wow, d->wow, d->spun_up, d->passthrough, d->modulating,
-            d->lock_flag, d->decel_flag, d->slip_flag;
+            d->lock_flag, d->decel_flag, d->slip_flag, d->td_armed;
     ensures abs_mode_ok(d) && d->wow == v->wow;
+    ensures SR_26_armed: d->td_armed ==
+              abs_td_armed(v->wow, s->td_armed, d->wheel_mmps, p->spinup_speed_mmps,
+                           abs_nose_rolling(v->nose_valid, d->nose_dead, d->nose_mmps, p->low_speed_mmps));
     check ensures d->since_wow == (v->wow == 0 ? 0 : (s->since_wow < 65535 ? s->since_wow + 1 : 65535));
     check ensures SR_04_spinup: d->spun_up == abs_spinup(v->wow, s->spun_up, d->since_wow, s->spinup_periods,
                                                    d->wheel_mmps, d->ref_mmps, p->spinup_speed_mmps,
@@ -1030,8 +1050,10 @@ static void wheel_monitor(const abs_state_t *s, const abs_params_t *p, const abs
                                                    p->spinup_accel_mmps2,
                                                    abs_nose_rolling(v->nose_valid, d->nose_dead,
                                                                     d->nose_mmps, p->low_speed_mmps),
-                                                   d->wheel_dead);
+                                                   d->wheel_dead, d->td_armed);
     ensures SR_15_failed_wheel_spun_up: v->wow == 1 && d->wheel_dead == 1 ==> d->spun_up == 1;
+    ensures SR_26_held: v->wow == 1 && s->spun_up == 0 && d->td_armed == 1 && d->wheel_dead == 0 ==>
+              d->spun_up == 0;
     ensures SR_13_SR_15_passthrough: d->passthrough ==
               (v->armed == 0 || v->wheel_valid == 0 || d->wheel_dead == 1 ||
                d->ref_mmps < p->low_speed_mmps ? 1 : 0);
@@ -1061,10 +1083,14 @@ static void decide_mode(const abs_state_t *s, const abs_params_t *p, const abs_i
     const uint16_t since_wow = next_since_wow(v->wow, s->since_wow);
     const uint8_t nose_rolling = (v->nose_valid != 0u && d->nose_dead == 0u &&
                                   d->nose_mmps >= (int32_t)p->low_speed_mmps) ? 1u : 0u;
+    /* SR-26: an air reading arms touchdown protection, a rolling wheel on
+     * the ground disarms it */
+    const uint8_t rolls = (wheel >= (int32_t)p->spinup_speed_mmps || nose_rolling != 0u) ? 1u : 0u;
+    const uint8_t td_armed = (v->wow == 0u || (s->td_armed != 0u && rolls == 0u)) ? 1u : 0u;
     const uint8_t spun_up = spinup_latch(v->wow, s->spun_up, since_wow, s->spinup_periods, wheel,
                                          ref, p->spinup_speed_mmps, p->spinup_ratio_q10,
                                          d->decel_mmps2, p->spinup_accel_mmps2, nose_rolling,
-                                         d->wheel_dead);
+                                         d->wheel_dead, td_armed);
     /* SR-13, SR-15: manual braking when the unit cannot or must not modulate */
     const uint8_t passthrough = (v->armed == 0u || v->wheel_valid == 0u || d->wheel_dead != 0u ||
                                  ref < (int32_t)p->low_speed_mmps) ? 1u : 0u;
@@ -1089,6 +1115,7 @@ static void decide_mode(const abs_state_t *s, const abs_params_t *p, const abs_i
     d->lock_flag = lock_flag;
     d->decel_flag = decel_flag;
     d->slip_flag = slip_flag;
+    d->td_armed = td_armed;
 }
 
 /* Skid onset remembers the pressure the wheel could not take and cancels a
@@ -1185,6 +1212,8 @@ static void decide_recovery(const abs_state_t *s, const abs_inputs_t *v, uint16_
     ensures SR_03_airborne_release: v->wow == 0 ==> d->situation == ABS_SIT_AIRBORNE && d->cmd_q8 == 0;
     ensures SR_03_SR_19_ground_not_airborne: v->wow == 1 ==> d->situation != ABS_SIT_AIRBORNE;
     ensures SR_04_no_spinup_release: d->situation == ABS_SIT_NO_SPINUP ==> d->cmd_q8 == 0;
+    ensures SR_04_SR_26_not_spun_up_release: d->wow == 1 && d->spun_up == 0 ==>
+              d->situation == ABS_SIT_NO_SPINUP && d->cmd_q8 == 0;
     ensures SR_05_locked_release: d->lock_flag == 1 ==>
               d->situation == ABS_SIT_LOCKED && d->cmd_q8 == 0;
     ensures SR_06_skid_lowers: (d->decel_flag == 1 || d->slip_flag == 1) && s->cmd_q8 / 256 > 0 ==>
@@ -1314,7 +1343,7 @@ static void store_counts(abs_state_t *s, uint16_t head, uint16_t wheel, uint16_t
             s->wheel_bad, s->wheel_dead, s->nose_same, s->wow_bad, s->wow_dead, s->press_bad,
             s->press_dead, s->wheel_same, s->wheel_seen, s->wheel_drop, s->wheel_jerk, s->nose_jerk,
             s->pedal_bad, s->pedal_dead, s->pedal_a_dead, s->pedal_b_dead, s->nose_rolled,
-            s->press_last_adc, s->press_freeze_dac, s->press_still, *out;
+            s->press_last_adc, s->press_freeze_dac, s->press_still, s->td_armed, *out;
     // abs_state_ok(s), part by part (one goal for all of it timed out; with
     // the FMEA monitors' stores, initialized on its own too)
     ensures s->initialized == 1;
@@ -1328,8 +1357,8 @@ static void store_counts(abs_state_t *s, uint16_t head, uint16_t wheel, uint16_t
     ensures s->head < ABS_RING_SIZE && s->last_wheel_pulses <= s->wheel_max_pulses &&
             s->cmd_q8 <= ABS_CMD_Q8_MAX && s->onset_dac <= ABS_DAC_MAX &&
             s->reapply_target_dac <= ABS_DAC_MAX && s->hold_left <= s->hold_periods;
-    ensures s->wow <= 1 && s->spun_up <= 1 && s->decel_flag <= 1 && s->slip_flag <= 1 &&
-            s->lock_flag <= 1 && s->recovering <= 1 && s->modulating <= 1 &&
+    ensures s->wow <= 1 && s->spun_up <= 1 && s->td_armed <= 1 && s->decel_flag <= 1 &&
+            s->slip_flag <= 1 && s->lock_flag <= 1 && s->recovering <= 1 && s->modulating <= 1 &&
             1 <= s->situation <= 10;
     ensures s->wheel_max_pulses == \old(s->wheel_max_pulses) &&
             s->nose_max_pulses == \old(s->nose_max_pulses) &&
@@ -1361,7 +1390,7 @@ static void store_counts(abs_state_t *s, uint16_t head, uint16_t wheel, uint16_t
             s->pedal_tol_adc == \old(s->pedal_tol_adc) &&
             s->pedal_fault_periods == \old(s->pedal_fault_periods);
     ensures s->nose_mmps == \old(d->nose_mmps) && s->wow == \old(d->wow) &&
-            s->spun_up == \old(d->spun_up);
+            s->spun_up == \old(d->spun_up) && s->td_armed == \old(d->td_armed);
     ensures s->since_wow == \old(d->since_wow) && s->onset_dac == \old(d->onset_dac) &&
             s->recovering == \old(d->recovering);
     ensures s->wheel_mmps == \old(d->wheel_mmps) && s->decel_mmps2 == \old(d->decel_mmps2) &&
@@ -1434,6 +1463,7 @@ static void store_state(abs_state_t *s, abs_output_t *out, const abs_decision_t 
     s->press_last_adc = n.press_last_adc;
     s->press_freeze_dac = n.press_freeze_dac;
     s->press_still = n.press_still;
+    s->td_armed = n.td_armed;
 }
 
 /* Every stage before store_state reads the state as it was at entry. */

@@ -130,6 +130,8 @@ typedef struct abs_state {
     uint16_t press_last_adc;     /* the pressure count of the last period, as read */
     uint16_t press_freeze_dac;   /* the command (DAC counts) when the count last changed */
     uint16_t press_still;        /* periods of an unchanged count since the command moved away, saturating */
+    /* SR-26 touchdown protection against a false ground reading */
+    uint8_t td_armed;            /* WOW has read air and no wheel has rolled since (0 after abs_init) */
 } abs_state_t;
 
 #include "../../spec/abs_state_logic.h"
@@ -387,8 +389,15 @@ const char *abs_param_error_text(int code);
                                             \old(p->spinup_ratio_q10)),
                         \old(s->wow_bad), s->wow_dead_periods);
     ensures SR_19_latched: \old(s->wow_dead) == 1 ==> s->wow_dead == 1;
-    ensures SR_19_declared: s->wow_dead == 1 <==>
-              (\old(s->wow_dead) == 1 || s->wow_bad == s->wow_dead_periods);
+    ensures SR_19_SR_26_declared: s->wow_dead == 1 <==>
+              (\old(s->wow_dead) == 1 || s->wow_bad == s->wow_dead_periods ||
+               abs_wow_unconfirmed(\old(s->td_armed), \old(s->since_wow), s->spinup_periods) == 1);
+    ensures SR_26_armed: s->td_armed ==
+              abs_td_armed(s->wow, \old(s->td_armed), s->wheel_mmps, \old(p->spinup_speed_mmps),
+                           abs_nose_rolling(\old(in->nose_pulses) <= s->nose_max_pulses ? 1 : 0,
+                                            s->nose_dead, s->nose_mmps, \old(p->low_speed_mmps)));
+    ensures SR_26_released_until_rolled: s->wow == 1 && \old(s->spun_up) == 0 && s->td_armed == 1 &&
+              s->wheel_dead == 0 ==> s->spun_up == 0 && out->valve_dac == 0;
     ensures SR_19_ground: s->wow_dead == 1 ==> s->wow == 1 && out->situation != ABS_SIT_AIRBORNE &&
               abs_fault_set(out->faults, ABS_FAULT_WOW);
     ensures SR_21_channel_a: s->pedal_a_dead == 1 <==>

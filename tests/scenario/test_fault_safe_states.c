@@ -305,6 +305,52 @@ static void test_SR_25_lost_fault_word_with_valve_closed_wet(void **state)
     assert_int_equal(g.stopped, 1);
 }
 
+/* Brake pressure before main-gear touchdown (the gear not yet loaded). */
+typedef struct {
+    int touched;
+    double airborne_peak_pa;
+} air_brake_t;
+
+static int track_air_brake(const sim_trace_row_t *row, void *ctx)
+{
+    air_brake_t *a = ctx;
+    if (row->main_normal_n > 0.0) {
+        a->touched = 1;
+    }
+    if (!a->touched && row->brake_pressure_pa > a->airborne_peak_pa) {
+        a->airborne_peak_pa = row->brake_pressure_pa;
+    }
+    return 0;
+}
+
+/* SR-26: "after an air reading only a rolling wheel ends touchdown
+ * protection". The WOW discrete fails to ground 0.5 s into the approach,
+ * 3.9 s before touchdown, with the pilot's feet on the pedals. Before
+ * SR-26 the spin-up timeout passed the pedal through at 3.5 s and the
+ * aircraft touched down at 20.7 MPa (SYS-06 violated; on wet also SYS-05).
+ * Now: the WOW fault 3.0 s after the false reading, the brake released
+ * (at its 0.2 MPa return pressure) until the wheels spin up at touchdown,
+ * and the stop as with the pedal held and a healthy discrete. */
+static void test_SR_26_wow_stuck_ground_in_the_air_wet(void **state)
+{
+    (void)state;
+    sim_summary_t f, n;
+    air_brake_t a = {0, 0.0};
+    test_run_scenario_traced("scenarios/fmea/wet_wowground_pedalheld_on.ini", track_air_brake, &a, &f);
+    test_run_scenario("scenarios/fmea/wet_pedalheld10m_on.ini", &n); /* the same, a healthy discrete */
+    assert_true(a.touched);
+    if (a.airborne_peak_pa > 0.5e6) {
+        fail_msg("%.2f MPa in the air: touchdown on braked wheels", a.airborne_peak_pa * 1e-6);
+    }
+    assert_true((f.faults_seen & ABS_FAULT_WOW) != 0u);
+    assert_true(f.first_fault_time_s >= 3.4 && f.first_fault_time_s <= 3.6);
+    assert_int_equal(f.violations, 0u);
+    assert_int_equal(f.stopped, 1);
+    if (f.stop_distance_m > 1.005 * n.stop_distance_m) {
+        fail_msg("%.1f m against %.1f m with a healthy discrete", f.stop_distance_m, n.stop_distance_m);
+    }
+}
+
 /* SR-20: drop-outs of the main-wheel sensor (0.5 ms at 50 ms mean gaps)
  * from 5 s on wet; before: 1508.0 m (x1.75), unannunciated (spurious 4E
  * releases). Measured: WHEEL after 0.520 s, 1048.7 m, manual braking from
@@ -412,6 +458,7 @@ int main(void)
         cmocka_unit_test(test_SR_23_missed_periods_wet),
         cmocka_unit_test(test_SR_24_corrupted_parameter_wet),
         cmocka_unit_test(test_SR_25_lost_fault_word_with_valve_closed_wet),
+        cmocka_unit_test(test_SR_26_wow_stuck_ground_in_the_air_wet),
         cmocka_unit_test(test_SR_18_stuck_nose_count_wet),
         cmocka_unit_test(test_SR_18_stuck_wheel_count_snow),
         cmocka_unit_test(test_SR_19_wow_stuck_air_dry),
