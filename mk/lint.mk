@@ -10,6 +10,6 @@ cppcheck: | $(BUILD)/.bootstrapped
 	  --inline-suppr --suppress=missingIncludeSystem $(addprefix -I,$(SRC_DIRS)) $(LINT_SRCS)
 
 clang-tidy: | $(BUILD)/.bootstrapped
-	clang-tidy --quiet $(LINT_SRCS) -- $(CSTD) $(CPPFLAGS) 2>&1 | grep -v '^[0-9]* warnings generated' ; \
+	clang-tidy --quiet $(LINT_SRCS) -- $(CSTD) $(CPPFLAGS) 2>&1 | grep -v '^[0-9]* warnings\? generated' ; \
 	  exit $${PIPESTATUS[0]}
 
