@@ -242,7 +242,8 @@ FUZZ_ORACLE static void check_state(const abs_state_t *s, unsigned step)
         fail("ring head out of range", step);
     }
     if (s->wow > 1u || s->spun_up > 1u || s->decel_flag > 1u || s->slip_flag > 1u ||
-        s->lock_flag > 1u || s->recovering > 1u || s->wheel_seen > 1u || s->wheel_drop > 1u) {
+        s->lock_flag > 1u || s->recovering > 1u || s->wheel_seen > 1u || s->wheel_drop > 1u ||
+        s->td_armed > 1u) {
         fail("flag not 0/1", step);
     }
     if (s->wheel_seen == 1u && s->wow == 0u) {
@@ -289,6 +290,9 @@ typedef struct oracle_ctx {
     /* SR-21: the pedal channels' latches and the disagreement count by their rule */
     uint8_t ped_a_dead, ped_b_dead, ped_dead;
     uint16_t ped_bad;
+    /* SR-26: the touchdown latches of the last period (0 after abs_init) */
+    uint8_t td_armed, spun_up;
+    uint16_t since_wow;
 } oracle_ctx_t;
 
 /* SR-21: a pedal channel inside its live-zero range */
@@ -444,9 +448,24 @@ FUZZ_ORACLE static void check_step(oracle_ctx_t *o, const abs_state_t *s, const 
     if (!wheel_ok && s->wheel_dead != 1u) {
         fail("SR-10 out-of-range wheel count not latched", step);
     }
-    if ((o->wow_dead == 0u && s->wow_dead == 1u && s->wow_bad != s->wow_dead_periods) ||
-        (o->press_dead == 0u && s->press_dead == 1u && s->press_bad != s->press_fault_periods)) {
-        fail("SR-17/SR-19 declared without its count", step);
+    /* SR-26: a ground reading no wheel confirmed within the spin-up time */
+    const int unconfirmed = o->td_armed == 1u && o->since_wow >= s->spinup_periods;
+    if ((o->wow_dead == 0u && s->wow_dead == 1u && s->wow_bad != s->wow_dead_periods && !unconfirmed) ||
+        (o->press_dead == 0u && s->press_dead == 1u && s->press_bad != s->press_fault_periods &&
+         s->press_still != s->press_fault_periods)) {
+        fail("SR-17/SR-19/SR-26 declared without its cause", step);
+    }
+    if (unconfirmed && s->wow_dead != 1u) {
+        fail("SR-26 unconfirmed ground reading not declared", step);
+    }
+    if (s->wow == 0u && s->td_armed != 1u) {
+        fail("SR-26 touchdown protection not armed in the air", step);
+    }
+    if (s->wow == 1u && o->td_armed == 0u && s->td_armed != 0u) {
+        fail("SR-26 armed on the ground", step);
+    }
+    if (s->wow == 1u && o->spun_up == 0u && s->spun_up == 1u && s->wheel_dead == 0u && s->td_armed != 0u) {
+        fail("SR-26 spin-up while armed (the timeout, or a wheel that did not roll)", step);
     }
     if (f->nose_pulses != 0u && s->nose_quiet != 0u) {
         fail("SR-14 a nose pulse did not restart the silence count", step);
@@ -464,6 +483,9 @@ FUZZ_ORACLE static void check_step(oracle_ctx_t *o, const abs_state_t *s, const 
     o->nose_c1 = nose_ok ? f->nose_pulses : 0u;
     o->last_wow = wow;
     o->prev_dac = v;
+    o->td_armed = s->td_armed;
+    o->spun_up = s->spun_up;
+    o->since_wow = s->since_wow;
 }
 
 /* Decode one 9-byte frame record; returns its repeat count. */
