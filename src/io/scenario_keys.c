@@ -280,6 +280,7 @@ const key_desc_t scenario_keys[] = {
     KD("faults", "pedal_noise_time_s", offsetof(scenario_file_t, sc.faults.pedal_noise_time_s), "s", -1, 1000, "pedal transducer A reads uniform noise of +-pedal_noise_counts about its count from this time (FM-16; < 0 = never)"),
     KD("faults", "pedal_overrange_time_s", offsetof(scenario_file_t, sc.faults.pedal_overrange_time_s), "s", -1, 1000, "pedal transducer A's ADC word reads pedal_overrange_count, above the 10-bit range, from this time (FM-17; < 0 = never)"),
     KD("faults", "abs_switch_invalid_time_s", offsetof(scenario_file_t, sc.faults.abs_switch_invalid_time_s), "s", -1, 1000, "the antiskid switch byte reads abs_switch_invalid_value, neither off nor armed, from this time (FM-23; < 0 = never)"),
+    KD("faults", "return_blocked_time_s", offsetof(scenario_file_t, sc.faults.return_blocked_time_s), "s", -1, 1000, "the return line is partly blocked from this time: the brake releases only down to return_blocked_pa (FM-30; < 0 = never)"),
     KI("faults", "fault_seed", offsetof(scenario_file_t, sc.fault_params.fault_seed), "-", 0, 999999999, "seed of the random fault models (dropout gaps, spurious pulses)"),
     KD("faults", "main_sensor_dropout_s", offsetof(scenario_file_t, sc.fault_params.main_sensor_dropout_s), "s", 1e-5, 1, "length of one dropout of the main-wheel sensor signal"),
     KD("faults", "main_sensor_dropout_gap_s", offsetof(scenario_file_t, sc.fault_params.main_sensor_dropout_gap_s), "s", 1e-4, 100, "mean time with the signal present between two dropouts (exponentially distributed)"),
@@ -301,6 +302,7 @@ const key_desc_t scenario_keys[] = {
     KI("faults", "pedal_noise_counts", offsetof(scenario_file_t, sc.fault_params.pedal_noise_counts), "-", 1, 1023, "amplitude of the pedal noise, ADC counts (100 is 12 % of the 819-count span, above SR-21's 81-count disagreement tolerance)"),
     KI("faults", "pedal_overrange_count", offsetof(scenario_file_t, sc.fault_params.pedal_overrange_count), "-", 1024, 65535, "the word the over- ADC reads (a stuck bit above the ten the converter drives)"),
     KI("faults", "abs_switch_invalid_value", offsetof(scenario_file_t, sc.fault_params.abs_switch_invalid_value), "-", 2, 255, "the byte the antiskid switch reads while invalid"),
+    KD("faults", "return_blocked_pa", offsetof(scenario_file_t, sc.fault_params.return_blocked_pa), "Pa", 0, 4e7, "pressure behind a partly blocked return line, the lowest the brake releases to (below [hydraulics] supply_pressure_pa; 2 MPa is ten times the nominal return)"),
     /* END GENERATED ROWS */
 };
 

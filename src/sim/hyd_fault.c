@@ -82,13 +82,26 @@ static double flow_balance(const scenario_t *sc, double supply_pa, double comman
     return hp->valve_flow_gain_m2pm * xv * orifice_mps(hp, dp) - leak;
 }
 
+/* A partly blocked return line: the brake releases only down to the
+ * pressure behind the blockage (no lower than the nominal return, no
+ * higher than the supply of the moment). */
+static double return_floor(const hyd_fault_t *h, const scenario_t *sc, double p_pa, double t_s)
+{
+    if (!hwio_fault_active(sc->faults.return_blocked_time_s, t_s)) {
+        return p_pa;
+    }
+    double floor_pa = sc->fault_params.return_blocked_pa;
+    floor_pa = floor_pa < h->supply_pa ? floor_pa : h->supply_pa;
+    return p_pa > floor_pa ? p_pa : floor_pa;
+}
+
 double hyd_fault_pressure_pa(const hyd_fault_t *h, const scenario_t *sc, double command_pa,
                              double t_s)
 {
     const double pr = sc->plant.hydraulics.return_pressure_pa;
     double hi = command_pa < h->supply_pa ? command_pa : h->supply_pa;
     if (!hwio_fault_active(sc->faults.brake_leak_time_s, t_s) || !(hi > pr)) {
-        return hi;
+        return return_floor(h, sc, hi, t_s);
     }
     /* bisection on [return, hi]: the balance is >= 0 at the return (no
      * leak flow) and <= 0 at hi (the spool closed, or no supply margin) */
@@ -101,5 +114,5 @@ double hyd_fault_pressure_pa(const hyd_fault_t *h, const scenario_t *sc, double 
             hi = mid;
         }
     }
-    return 0.5 * (lo + hi);
+    return return_floor(h, sc, 0.5 * (lo + hi), t_s);
 }

@@ -1,6 +1,6 @@
 /*
  * hyd_fault.h -- hydraulic faults between the servo valve and the brake
- * (spec/fmea.md FM-28, FM-29, FM-31), applied to the pressure the valve
+ * (spec/fmea.md FM-28, FM-29, FM-30, FM-31), applied to the pressure the valve
  * drives the brake towards, so that the plant (whose supply parameter is
  * part of its verified domain, 5..40 MPa) is not changed:
  *  - supply loss: from the onset the supply pressure decays exponentially
@@ -14,7 +14,11 @@
  *    orifice flow (spool opened by the valve gain times the command error,
  *    the plant's orifice law and line resistance) equals the leak flow. The
  *    fluid lost is integrated; once it reaches brake_leak_fluid_m3 the pump
- *    runs dry and the supply is lost as above.
+ *    runs dry and the supply is lost as above;
+ *  - return blockage: from the onset the brake releases only down to
+ *    return_blocked_pa, the pressure the restricted return line holds
+ *    behind the valve (the plant's own return_pressure_pa models a
+ *    blockage present from the start).
  * In every case the brake cannot exceed the supply available. The result is
  * quasi-static: the plant's valve and line dynamics carry the brake to it.
  */
@@ -42,7 +46,8 @@ void hyd_fault_period(hyd_fault_t *h, const scenario_t *sc, double t_s, double d
 double hyd_leak_flow_m3ps(const scenario_t *sc, double brake_pa);
 
 /* The pressure the brake settles at for the valve command command_pa at
- * run time t_s: min(command, supply), lowered by an active leak. */
+ * run time t_s: min(command, supply), lowered by an active leak, and not
+ * below a blocked return line's pressure. */
 double hyd_fault_pressure_pa(const hyd_fault_t *h, const scenario_t *sc, double command_pa,
                              double t_s);
 

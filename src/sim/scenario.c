@@ -56,6 +56,7 @@ void scenario_default(scenario_t *sc)
     sc->fault_params.pedal_noise_counts = 100;
     sc->fault_params.pedal_overrange_count = 2047;
     sc->fault_params.abs_switch_invalid_value = 2;
+    sc->fault_params.return_blocked_pa = 2.0e6;
 
     abs_io_config_t io;
     (void)scenario_io_config(sc, &io); /* defaults always fit */

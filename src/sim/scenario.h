@@ -90,6 +90,7 @@ typedef struct sim_faults {
     double pedal_noise_time_s;        /* pedal transducer A reads uniform noise of +-pedal_noise_counts about its count from this time (FM-16; < 0 = never); default -1 */
     double pedal_overrange_time_s;    /* pedal transducer A's ADC word reads pedal_overrange_count, above the 10-bit range, from this time (FM-17; < 0 = never); default -1 */
     double abs_switch_invalid_time_s; /* the antiskid switch byte reads abs_switch_invalid_value, neither off nor armed, from this time (FM-23; < 0 = never); default -1 */
+    double return_blocked_time_s;     /* the return line is partly blocked from this time: the brake releases only down to return_blocked_pa (FM-30; < 0 = never); default -1 */
 } sim_faults_t;
 
 /* Magnitudes, durations and the seed of the fault models of sim_faults_t
@@ -119,6 +120,7 @@ typedef struct sim_fault_params {
     int pedal_noise_counts;           /* amplitude of the pedal noise, ADC counts (100 is 12 % of the 819-count span, above SR-21's 81-count disagreement tolerance); default 100; range 1..1023 */
     int pedal_overrange_count;        /* the word the over-range pedal ADC reads (a stuck bit above the ten the converter drives); default 2047; range 1024..65535 */
     int abs_switch_invalid_value;     /* the byte the antiskid switch reads while invalid; default 2; range 2..255 */
+    double return_blocked_pa;         /* pressure behind a partly blocked return line, the lowest the brake releases to (below [hydraulics] supply_pressure_pa; 2 MPa is ten times the nominal return); default 2e6; range 0..4e7 */
 } sim_fault_params_t;
 
 /* Every field of sim_faults_t (fault_onset, the FMEA grid); the static
@@ -136,7 +138,7 @@ typedef struct sim_fault_params {
     X(pressure_offset_time_s) X(abs_switch_stuck_armed_time_s) X(valve_dac_stuck_time_s)  \
     X(fault_discretes_lost_time_s) X(inop_stuck_on_time_s) X(param_corrupt_time_s)         \
     X(fault_discretes_stuck_time_s) X(pedal_noise_time_s) X(pedal_overrange_time_s)        \
-    X(abs_switch_invalid_time_s)
+    X(abs_switch_invalid_time_s) X(return_blocked_time_s)
 
 /* One run. Fault and pedal times are run times (s since start) unless noted. */
 typedef struct scenario {

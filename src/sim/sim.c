@@ -152,6 +152,9 @@ static int config_ok(const scenario_t *sc, char *why, size_t len)
         {"faults.supply_reduced_pa", fp->supply_reduced_pa, 0.0,
          sc->faults.supply_reduced_time_s >= 0.0 ? sc->plant.hydraulics.supply_pressure_pa : 4e7},
         {"faults.brake_leak_flow_m3ps", fp->brake_leak_flow_m3ps, 1e-7, 1e-2},
+        /* below the configured supply while the blockage is injected */
+        {"faults.return_blocked_pa", fp->return_blocked_pa, 0.0,
+         sc->faults.return_blocked_time_s >= 0.0 ? sc->plant.hydraulics.supply_pressure_pa : 4e7},
         {"faults.brake_leak_fluid_m3", fp->brake_leak_fluid_m3, 1e-5, 1.0},
         {"faults.unit_reset_warm", (double)fp->unit_reset_warm, 0.0, 1.0},
         {"faults.pressure_offset_pa", fp->pressure_offset_pa, -6.5e7, 6.5e7},

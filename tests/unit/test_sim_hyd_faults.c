@@ -79,6 +79,27 @@ static void test_reduced_supply_caps_the_brake(void **state)
     assert_true(hyd_fault_pressure_pa(&h, &g_sc, 5e6, 2.0) == 5e6);
 }
 
+/* FM-30: from the onset the brake releases only down to the pressure
+ * behind the blockage; a command above it is unaffected, and the floor is
+ * never above the supply that is left. */
+static void test_return_blockage_holds_a_residual_pressure(void **state)
+{
+    (void)state;
+    g_sc.faults.return_blocked_time_s = 2.0;
+    g_sc.fault_params.return_blocked_pa = 2e6;
+    hyd_fault_t h;
+    run_to(&h, 1.9, 0.0);
+    assert_true(hyd_fault_pressure_pa(&h, &g_sc, 0.0, 1.9) == 0.0);
+    run_to(&h, 2.0, 0.0);
+    assert_true(hyd_fault_pressure_pa(&h, &g_sc, 0.0, 2.0) == 2e6);
+    assert_true(hyd_fault_pressure_pa(&h, &g_sc, 1e6, 2.0) == 2e6);
+    assert_true(hyd_fault_pressure_pa(&h, &g_sc, 5e6, 2.0) == 5e6);
+    g_sc.faults.supply_reduced_time_s = 2.0;
+    g_sc.fault_params.supply_reduced_pa = 1.5e6;
+    run_to(&h, 2.0, 0.0);
+    assert_true(hyd_fault_pressure_pa(&h, &g_sc, 0.0, 2.0) == 1.5e6);
+}
+
 static void test_leak_flow_follows_the_orifice_law(void **state)
 {
     (void)state;
@@ -169,6 +190,7 @@ int main(void)
         cmocka_unit_test_setup(test_no_fault_passes_the_command, setup),
         cmocka_unit_test_setup(test_supply_loss_decays_with_its_time_constant, setup),
         cmocka_unit_test_setup(test_reduced_supply_caps_the_brake, setup),
+        cmocka_unit_test_setup(test_return_blockage_holds_a_residual_pressure, setup),
         cmocka_unit_test_setup(test_leak_flow_follows_the_orifice_law, setup),
         cmocka_unit_test_setup(test_leak_lowers_the_pressure_by_the_flow_balance, setup),
         cmocka_unit_test_setup(test_leak_empties_the_reservoir_then_the_supply_is_lost, setup),
