@@ -41,7 +41,13 @@ run: $(BIN)
 	@echo "make run: campaign table $(BUILD)/campaign/campaign.csv; per scenario" \
 	  "$(BUILD)/campaign/<name>/summary.json and trace.csv"
 
-# Every test, in the order make runs them (each defined in its fragment):
+# Every test (each defined in its fragment). make check runs them two at a
+# time (make -j2, one jobserver for all, the output of each target kept
+# together), the proof replay's parts first: the replay is most of the CPU
+# time and its longest part sets the wall time, so the others fill the
+# second core around it instead of running after it.
+#   proof-replay           the WP proofs replayed offline from the cache, 100 %, and the
+#                          required-property gate (mk/proof.mk)
 #   lint                   cppcheck and clang-tidy (mk/lint.mk)
 #   layers-check           wrong-way includes fail to compile (mk/layers.mk)
 #   coverage-gate          every cmocka binary (mk/test.mk) and the corpus replay, built
@@ -52,13 +58,16 @@ run: $(BIN)
 #   fuzz-replay            the committed corpora, no crash (mk/fuzz.mk)
 #   faults-check           the reduced FMEA fault grid (mk/faults.mk)
 #   property-gate-selftest the required-property gate fails on a dropped property (mk/proof.mk)
-#   proof-replay-check     the WP proofs replayed offline from the cache, 100 % (mk/proof.mk)
 #   trace-selftest         the traceability check fails on a wrong row (mk/report.mk)
 #   trace-check            traceability resolved exactly (mk/report.mk)
 #   report-render-selftest the chromium render check fails on a broken page,
 #                          passes a good one; about 4 s (mk/report.mk)
-CHECK_TARGETS := lint layers-check coverage-gate mcdc-gate fuzz-replay faults-check faults-sweep \
-                 property-gate-selftest proof-replay-check trace-selftest trace-check \
+CHECK_TARGETS := proof-replay lint layers-check coverage-gate mcdc-gate fuzz-replay faults-check \
+                 faults-sweep property-gate-selftest trace-selftest trace-check \
                  report-render-selftest
-check: $(CHECK_TARGETS)
-	@echo "make check: all of [$(CHECK_TARGETS)] passed"
+.PHONY: check-targets
+check:
+	@start=$$(date +%s); \
+	$(MAKE) --no-print-directory -j2 --output-sync=target check-targets || exit 1; \
+	echo "make check: all of [$(CHECK_TARGETS)] passed in $$(( $$(date +%s) - start )) s"
+check-targets: $(CHECK_TARGETS)

@@ -180,8 +180,8 @@ proof-replay-controller-monitors: | proof-replay-controller-state
 proof: $(addprefix proof-,$(PROOF_MODULES))
 proof-replay: $(addprefix proof-replay-,$(PROOF_MODULES))
 
-# make check replays the modules two at a time (2 cores): its wall time is
-# then about the slowest module's (plant-real), not the sum of all four.
+# The replay on its own, its parts two at a time (2 cores). make check
+# runs proof-replay itself, under its own make -j2 (Makefile).
 .PHONY: proof-replay-check
 proof-replay-check:
 	@$(MAKE) --no-print-directory -j2 proof-replay

@@ -52,7 +52,7 @@ report-render-selftest: | $(BUILD)/.bootstrapped
 # every tagged item must be named; after the proof replay, whose reports it
 # reads. The selftest feeds it wrong rows.
 .PHONY: trace-check trace-selftest
-trace-check: proof-replay-check
+trace-check: proof-replay
 	@python3 tools/evidence/tracematrix.py --wp $(PROOF_REPORTS)
 trace-selftest:
 	@tools/evidence/tracematrix_selftest.sh
