@@ -4,11 +4,9 @@
 # exactly the little-endian value of its bytes (the contracts in hil_codec.h).
 #   make proof-hil          prove (prover runs, refreshes proofs/cache/hil)
 #   make proof-replay-hil   replay from the cache only
-# The cache is not committed yet (it would hold unfinished runs of earlier
-# versions of the decoder). NOT YET IN THE GATE: hil is in PROOF_SPLIT_MODULES (its targets exist) but
-# not in PROOF_MODULES, so make proof / proof-replay / check do not run it.
-# What is proved and what is not: docs/protocol.md "Proof". Add it to
-# PROOF_MODULES once `make proof-hil` reports every goal proved.
+# In the gate (PROOF_MODULES): make proof-replay, hence make check, replays
+# it from the committed cache proofs/cache/hil. What is proved and what is
+# not: docs/protocol.md "Proof".
 PROOF_hil_SRCS   := src/io/hil_codec.c
 PROOF_hil_FLAGS  := -cpp-extra-args="-Isrc/io -Isrc/controller"
 PROOF_hil_COMMON  = $(WP_COMMON)
@@ -20,3 +18,4 @@ PROOF_hil_all_FLAGS :=
 PROOF_hil_GATE      := tools/proof_report_module
 PROOF_hil_GATE_ARGS := "IEEE float (default) / integers"
 PROOF_SPLIT_MODULES += hil
+PROOF_MODULES += hil

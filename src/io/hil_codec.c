@@ -192,68 +192,209 @@ static int check_frame(const uint8_t *b, size_t len)
     return HIL_OK;
 }
 
-/* Nothing is stored before the checks, and the fields are decoded into a
- * local stored once at the end: the proof then needs no argument that a
- * store into *m leaves the bytes alone. */
+/* One helper per payload type, returning its member by value: the
+ * message is then built in a local record (no memory of its own in WP's
+ * model, so no argument that a store missed the frame bytes or another
+ * field) and stored once. With every field stored through the message in
+ * one function, the provers timed out on the field equalities (31 goals
+ * at 20 s): a uint8_t field shares WP's memory chunk with the bytes. */
+/*@ requires \valid_read(b + (0 .. HIL_HEADER_SIZE + HIL_LEN_HELLO - 1));
+    assigns \nothing;
+    ensures \result.period_us == hil_le16((uint8_t *)b, 14) &&
+            \result.wheel_pulses_per_rev == hil_le16((uint8_t *)b, 16) &&
+            \result.wheel_radius_mm == hil_le16((uint8_t *)b, 18) &&
+            \result.nose_pulses_per_rev == hil_le16((uint8_t *)b, 20) &&
+            \result.nose_radius_mm == hil_le16((uint8_t *)b, 22) &&
+            \result.pressure_full_scale_kpa == hil_le16((uint8_t *)b, 24) &&
+            \result.supply_kpa == hil_le16((uint8_t *)b, 26);
+*/
+static abs_io_config_t decode_hello(const uint8_t *b)
+{
+    const size_t p = HIL_HEADER_SIZE;
+    abs_io_config_t io;
+    io.period_us = get16(b, p);
+    io.wheel_pulses_per_rev = get16(b, p + 2);
+    io.wheel_radius_mm = get16(b, p + 4);
+    io.nose_pulses_per_rev = get16(b, p + 6);
+    io.nose_radius_mm = get16(b, p + 8);
+    io.pressure_full_scale_kpa = get16(b, p + 10);
+    io.supply_kpa = get16(b, p + 12);
+    return io;
+}
+
+/*@ requires \valid_read(b + (0 .. HIL_HEADER_SIZE + HIL_LEN_CONFIG - 1));
+    assigns \nothing;
+    ensures \result.init_rc == hil_le16((uint8_t *)b, 14) &&
+            \result.param_count == hil_le16((uint8_t *)b, 16) &&
+            \result.params_id == hil_le32((uint8_t *)b, 18);
+*/
+static hil_config_t decode_config(const uint8_t *b)
+{
+    const size_t p = HIL_HEADER_SIZE;
+    hil_config_t c;
+    c.init_rc = get16(b, p);
+    c.param_count = get16(b, p + 2);
+    c.params_id = get32(b, p + 4);
+    return c;
+}
+
+/*@ requires \valid_read(b + (0 .. HIL_HEADER_SIZE + HIL_LEN_FRAME - 1));
+    assigns \nothing;
+    ensures \result.brake_pressure_adc == hil_le16((uint8_t *)b, 14) &&
+            \result.pedal_adc == hil_le16((uint8_t *)b, 16) &&
+            \result.wheel_pulses == hil_le16((uint8_t *)b, 18) &&
+            \result.nose_pulses == hil_le16((uint8_t *)b, 20) &&
+            \result.weight_on_wheels == b[22] && \result.abs_switch == b[23] &&
+            \result.pedal_b_adc == hil_le16((uint8_t *)b, 24);
+*/
+static abs_frame_t decode_frame(const uint8_t *b)
+{
+    const size_t p = HIL_HEADER_SIZE;
+    abs_frame_t f;
+    f.brake_pressure_adc = get16(b, p);
+    f.pedal_adc = get16(b, p + 2);
+    f.wheel_pulses = get16(b, p + 4);
+    f.nose_pulses = get16(b, p + 6);
+    f.weight_on_wheels = b[p + 8];
+    f.abs_switch = b[p + 9];
+    f.pedal_b_adc = get16(b, p + 10);
+    return f;
+}
+
+/*@ requires \valid_read(b + (0 .. HIL_HEADER_SIZE + HIL_LEN_FRAME - 1));
+    assigns \nothing;
+    ensures \result.elapsed_us == hil_le16((uint8_t *)b, 26) &&
+            \result.inop_readback == b[28] && \result.faults_readback == b[29];
+*/
+static abs_exec_in_t decode_exec(const uint8_t *b)
+{
+    const size_t p = HIL_HEADER_SIZE;
+    abs_exec_in_t x;
+    x.elapsed_us = get16(b, p + 12);
+    x.inop_readback = b[p + 14];
+    x.faults_readback = b[p + 15];
+    return x;
+}
+
+/*@ requires \valid_read(b + (0 .. HIL_HEADER_SIZE + HIL_LEN_OUTPUT - 1));
+    assigns \nothing;
+    ensures \result.valve_dac == hil_le16((uint8_t *)b, 14) && \result.situation == b[16] &&
+            \result.faults == b[17] && \result.antiskid_inop == b[18];
+*/
+static abs_output_t decode_output(const uint8_t *b)
+{
+    const size_t p = HIL_HEADER_SIZE;
+    abs_output_t o;
+    o.valve_dac = get16(b, p);
+    o.situation = b[p + 2];
+    o.faults = b[p + 3];
+    o.antiskid_inop = b[p + 4];
+    return o;
+}
+
+/*@ requires \valid_read(b + (0 .. HIL_HEADER_SIZE + HIL_LEN_OUTPUT - 1));
+    assigns \nothing;
+    ensures \result.decel_flag == b[19] && \result.slip_flag == b[20] &&
+            \result.modulating == b[21] &&
+            \result.decel_mmps2 == hil_s32(hil_le32((uint8_t *)b, 22)) &&
+            \result.ref_mmps == hil_s32(hil_le32((uint8_t *)b, 26)) &&
+            \result.wheel_mmps == hil_s32(hil_le32((uint8_t *)b, 30));
+*/
+static hil_view_t decode_view(const uint8_t *b)
+{
+    const size_t p = HIL_HEADER_SIZE;
+    hil_view_t v;
+    v.decel_flag = b[p + 5];
+    v.slip_flag = b[p + 6];
+    v.modulating = b[p + 7];
+    v.decel_mmps2 = to_s32(get32(b, p + 8));
+    v.ref_mmps = to_s32(get32(b, p + 12));
+    v.wheel_mmps = to_s32(get32(b, p + 16));
+    return v;
+}
+
+/* The message stored field by field from a record: a store of the whole
+ * struct is, in WP's model, a havoc of its memory constrained by a load
+ * equal to the record, which the provers did not unfold (they timed out
+ * on every field equality after it); a scalar store per field gives each
+ * equality a read over distinct field addresses, which Qed settles. */
+/*@ requires \valid(m);
+    assigns *m;
+    ensures m->type == d.type && m->seq == d.seq && m->period == d.period && m->error_code == d.error_code;
+    ensures m->io.period_us == d.io.period_us && m->io.wheel_pulses_per_rev == d.io.wheel_pulses_per_rev && m->io.wheel_radius_mm == d.io.wheel_radius_mm && m->io.nose_pulses_per_rev == d.io.nose_pulses_per_rev && m->io.nose_radius_mm == d.io.nose_radius_mm && m->io.pressure_full_scale_kpa == d.io.pressure_full_scale_kpa && m->io.supply_kpa == d.io.supply_kpa;
+    ensures m->config.init_rc == d.config.init_rc && m->config.param_count == d.config.param_count && m->config.params_id == d.config.params_id;
+    ensures m->frame.brake_pressure_adc == d.frame.brake_pressure_adc && m->frame.pedal_adc == d.frame.pedal_adc && m->frame.wheel_pulses == d.frame.wheel_pulses && m->frame.nose_pulses == d.frame.nose_pulses && m->frame.weight_on_wheels == d.frame.weight_on_wheels && m->frame.abs_switch == d.frame.abs_switch && m->frame.pedal_b_adc == d.frame.pedal_b_adc;
+    ensures m->exec.elapsed_us == d.exec.elapsed_us && m->exec.inop_readback == d.exec.inop_readback && m->exec.faults_readback == d.exec.faults_readback;
+    ensures m->out.valve_dac == d.out.valve_dac && m->out.situation == d.out.situation && m->out.faults == d.out.faults && m->out.antiskid_inop == d.out.antiskid_inop;
+    ensures m->view.decel_mmps2 == d.view.decel_mmps2 && m->view.ref_mmps == d.view.ref_mmps && m->view.wheel_mmps == d.view.wheel_mmps && m->view.decel_flag == d.view.decel_flag && m->view.slip_flag == d.view.slip_flag && m->view.modulating == d.view.modulating;
+*/
+static void store_msg(hil_msg_t *m, hil_msg_t d)
+{
+    m->type = d.type;
+    m->seq = d.seq;
+    m->period = d.period;
+    m->error_code = d.error_code;
+    m->io.period_us = d.io.period_us;
+    m->io.wheel_pulses_per_rev = d.io.wheel_pulses_per_rev;
+    m->io.wheel_radius_mm = d.io.wheel_radius_mm;
+    m->io.nose_pulses_per_rev = d.io.nose_pulses_per_rev;
+    m->io.nose_radius_mm = d.io.nose_radius_mm;
+    m->io.pressure_full_scale_kpa = d.io.pressure_full_scale_kpa;
+    m->io.supply_kpa = d.io.supply_kpa;
+    m->config.init_rc = d.config.init_rc;
+    m->config.param_count = d.config.param_count;
+    m->config.params_id = d.config.params_id;
+    m->frame.brake_pressure_adc = d.frame.brake_pressure_adc;
+    m->frame.pedal_adc = d.frame.pedal_adc;
+    m->frame.wheel_pulses = d.frame.wheel_pulses;
+    m->frame.nose_pulses = d.frame.nose_pulses;
+    m->frame.weight_on_wheels = d.frame.weight_on_wheels;
+    m->frame.abs_switch = d.frame.abs_switch;
+    m->frame.pedal_b_adc = d.frame.pedal_b_adc;
+    m->exec.elapsed_us = d.exec.elapsed_us;
+    m->exec.inop_readback = d.exec.inop_readback;
+    m->exec.faults_readback = d.exec.faults_readback;
+    m->out.valve_dac = d.out.valve_dac;
+    m->out.situation = d.out.situation;
+    m->out.faults = d.out.faults;
+    m->out.antiskid_inop = d.out.antiskid_inop;
+    m->view.decel_mmps2 = d.view.decel_mmps2;
+    m->view.ref_mmps = d.view.ref_mmps;
+    m->view.wheel_mmps = d.view.wheel_mmps;
+    m->view.decel_flag = d.view.decel_flag;
+    m->view.slip_flag = d.view.slip_flag;
+    m->view.modulating = d.view.modulating;
+}
+
+/* Nothing is stored before the checks; the message is built in a local
+ * record from the header and its type's helper, and stored once. */
 int hil_decode(const uint8_t *b, size_t len, hil_msg_t *m)
 {
     static const hil_msg_t zero;
-    int rc = check_frame(b, len);
+    const int rc = check_frame(b, len);
     if (rc != HIL_OK) {
-        *m = zero;
+        store_msg(m, zero);
         return rc;
     }
-    const size_t p = HIL_HEADER_SIZE;
     hil_msg_t d = zero;
     d.type = b[3];
     d.seq = get32(b, 6);
     d.period = get32(b, 10);
-    switch (d.type) {
-    case HIL_MSG_HELLO:
-        d.io.period_us = get16(b, p);
-        d.io.wheel_pulses_per_rev = get16(b, p + 2);
-        d.io.wheel_radius_mm = get16(b, p + 4);
-        d.io.nose_pulses_per_rev = get16(b, p + 6);
-        d.io.nose_radius_mm = get16(b, p + 8);
-        d.io.pressure_full_scale_kpa = get16(b, p + 10);
-        d.io.supply_kpa = get16(b, p + 12);
-        break;
-    case HIL_MSG_CONFIG:
-        d.config.init_rc = get16(b, p);
-        d.config.param_count = get16(b, p + 2);
-        d.config.params_id = get32(b, p + 4);
-        break;
-    case HIL_MSG_FRAME:
-        d.frame.brake_pressure_adc = get16(b, p);
-        d.frame.pedal_adc = get16(b, p + 2);
-        d.frame.wheel_pulses = get16(b, p + 4);
-        d.frame.nose_pulses = get16(b, p + 6);
-        d.frame.weight_on_wheels = b[p + 8];
-        d.frame.abs_switch = b[p + 9];
-        d.frame.pedal_b_adc = get16(b, p + 10);
-        d.exec.elapsed_us = get16(b, p + 12);
-        d.exec.inop_readback = b[p + 14];
-        d.exec.faults_readback = b[p + 15];
-        break;
-    case HIL_MSG_OUTPUT:
-        d.out.valve_dac = get16(b, p);
-        d.out.situation = b[p + 2];
-        d.out.faults = b[p + 3];
-        d.out.antiskid_inop = b[p + 4];
-        d.view.decel_flag = b[p + 5];
-        d.view.slip_flag = b[p + 6];
-        d.view.modulating = b[p + 7];
-        d.view.decel_mmps2 = to_s32(get32(b, p + 8));
-        d.view.ref_mmps = to_s32(get32(b, p + 12));
-        d.view.wheel_mmps = to_s32(get32(b, p + 16));
-        break;
-    case HIL_MSG_ERROR:
-        d.error_code = get16(b, p);
-        break;
-    default: /* RESET, BYE: no payload */
-        break;
+    if (d.type == HIL_MSG_HELLO) {
+        d.io = decode_hello(b);
+    } else if (d.type == HIL_MSG_CONFIG) {
+        d.config = decode_config(b);
+    } else if (d.type == HIL_MSG_FRAME) {
+        d.frame = decode_frame(b);
+        d.exec = decode_exec(b);
+    } else if (d.type == HIL_MSG_OUTPUT) {
+        d.out = decode_output(b);
+        d.view = decode_view(b);
+    } else if (d.type == HIL_MSG_ERROR) {
+        d.error_code = get16(b, HIL_HEADER_SIZE);
     }
-    *m = d;
+    /* RESET, BYE: no payload */
+    store_msg(m, d);
     return HIL_OK;
 }
 

@@ -153,7 +153,7 @@ int hil_header_check(const uint8_t *b, size_t len, size_t *frame_size);
     ensures 0 <= \result <= HIL_ERR_CRC;
     ensures \result == HIL_OK ==> \old(hil_header_ok(b)) &&
               len == HIL_HEADER_SIZE + \old(hil_le16(b, 4)) + HIL_CRC_SIZE;
-    ensures \result == HIL_OK ==> m->type == \old(b[3]) && m->seq == \old(hil_le32(b, 6)) &&
+    ensures decoded_header: \result == HIL_OK ==> m->type == \old(b[3]) && m->seq == \old(hil_le32(b, 6)) &&
               m->period == \old(hil_le32(b, 10));
     ensures \result == HIL_OK && m->type == HIL_MSG_FRAME ==>
               m->frame.brake_pressure_adc == \old(hil_le16(b, 14)) &&
