@@ -8,9 +8,16 @@ TEST_BINS      := $(patsubst tests/%.c,$(BUILD)/tests/%,$(UNIT_TEST_SRCS) $(SCEN
 # -lz: the HIL codec tests check its CRC-32 against zlib's crc32()
 TEST_LDLIBS    := -lcmocka $(LDLIBS) -lz
 
-$(BUILD)/tests/%: tests/%.c $(TEST_SUPPORT) $(LIB) | $(BUILD)/.bootstrapped
+# the shared helpers compiled once, not once per test binary
+TEST_SUPPORT_OBJS := $(patsubst tests/support/%.c,$(BUILD)/obj/tests/support/%.o,$(TEST_SUPPORT))
+$(BUILD)/obj/tests/support/%.o: tests/support/%.c | $(BUILD)/.bootstrapped
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) -Itests/support $(CFLAGS) -o $@ $< $(TEST_SUPPORT) $(LIB) $(TEST_LDLIBS)
+	$(CC) $(CPPFLAGS) -Itests/support $(CFLAGS) -MMD -MP -c $< -o $@
+-include $(TEST_SUPPORT_OBJS:.o=.d)
+
+$(BUILD)/tests/%: tests/%.c $(TEST_SUPPORT_OBJS) $(LIB) | $(BUILD)/.bootstrapped
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) -Itests/support $(CFLAGS) -o $@ $< $(TEST_SUPPORT_OBJS) $(LIB) $(TEST_LDLIBS)
 
 .PHONY: test unit-test scenario-test
 test: $(TEST_BINS) $(BIN)
