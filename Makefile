@@ -43,9 +43,12 @@ run: $(BIN)
 
 # Every test (each defined in its fragment). make check runs them two at a
 # time (make -j2, one jobserver for all, the output of each target kept
-# together), the proof replay's parts first: the replay is most of the CPU
-# time and its longest part sets the wall time, so the others fill the
-# second core around it instead of running after it.
+# together). The proof replay is most of the CPU time and its longest part,
+# the controller's "state" (then "monitors", which waits for it), sets the
+# wall time, so that part starts first and everything else fills the
+# second core around it (started after the other modules' parts, it ended
+# 612 s into a 614 s make check; first, the chain is about 370 s).
+#   proof-replay-controller-state  that part (mk/proof.mk)
 #   proof-replay           the WP proofs replayed offline from the cache, 100 %, and the
 #                          required-property gate (mk/proof.mk)
 #   lint                   cppcheck and clang-tidy (mk/lint.mk)
@@ -62,7 +65,8 @@ run: $(BIN)
 #   trace-check            traceability resolved exactly (mk/report.mk)
 #   report-render-selftest the chromium render check fails on a broken page,
 #                          passes a good one; about 4 s (mk/report.mk)
-CHECK_TARGETS := proof-replay lint layers-check coverage-gate mcdc-gate fuzz-replay faults-check \
+CHECK_TARGETS := proof-replay-controller-state proof-replay lint layers-check coverage-gate \
+                 mcdc-gate fuzz-replay faults-check \
                  faults-sweep property-gate-selftest trace-selftest trace-check \
                  report-render-selftest
 .PHONY: check-targets
