@@ -43,12 +43,11 @@ run: $(BIN)
 
 # Every test (each defined in its fragment). make check runs them two at a
 # time (make -j2, one jobserver for all, the output of each target kept
-# together). The proof replay is most of the CPU time and its longest part,
-# the controller's "state" (then "monitors", which waits for it), sets the
-# wall time, so that part starts first and everything else fills the
-# second core around it (started after the other modules' parts, it ended
-# 612 s into a 614 s make check; first, the chain is about 370 s).
-#   proof-replay-controller-state  that part (mk/proof.mk)
+# together), the longest jobs first (CHECK_FIRST): the proof replay is most
+# of the CPU time, and a long part started last ends the run alone. In the
+# module order, the controller's state part started 149 s into the replay
+# and ended the critical path at 612 s of a 614 s make check; state first
+# and exec last, exec ended it at 618 s of 620 s.
 #   proof-replay           the WP proofs replayed offline from the cache, 100 %, and the
 #                          required-property gate (mk/proof.mk)
 #   lint                   cppcheck and clang-tidy (mk/lint.mk)
@@ -65,8 +64,7 @@ run: $(BIN)
 #   trace-check            traceability resolved exactly (mk/report.mk)
 #   report-render-selftest the chromium render check fails on a broken page,
 #                          passes a good one; about 4 s (mk/report.mk)
-CHECK_TARGETS := proof-replay-controller-state proof-replay lint layers-check coverage-gate \
-                 mcdc-gate fuzz-replay faults-check \
+CHECK_TARGETS := proof-replay lint layers-check coverage-gate mcdc-gate fuzz-replay faults-check \
                  faults-sweep property-gate-selftest trace-selftest trace-check \
                  report-render-selftest
 .PHONY: check-targets
@@ -74,4 +72,8 @@ check:
 	@start=$$(date +%s); \
 	$(MAKE) --no-print-directory -j2 --output-sync=target check-targets || exit 1; \
 	echo "make check: all of [$(CHECK_TARGETS)] passed in $$(( $$(date +%s) - start )) s"
-check-targets: $(CHECK_TARGETS)
+# start order, longest first (wall times in a fresh make check): the
+# controller's parts state 330 s, rest, init, stages, exec 100-140 s each,
+# then the coverage build and run; monitors waits for state
+CHECK_FIRST := $(addprefix proof-replay-controller-,state rest init stages exec) coverage-gate
+check-targets: $(CHECK_FIRST) $(CHECK_TARGETS)
