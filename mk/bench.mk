@@ -16,3 +16,12 @@ BENCH_CAMPAIGN_S ?= 20
 .PHONY: bench-campaign
 bench-campaign: $(BIN)
 	@tools/bench/campaign_speedup.sh $(BIN) $(BENCH_CAMPAIGN_S)
+
+# `make bench-hil`: 60 s of real time of an external unit over each
+# transport (unix, tcp, serial), tools/bench/hil_bench.sh; per transport
+# `jitter_p99_us: X` and `response_p99_us: Y` (docs/protocol.md "Real
+# time"). BENCH_HIL_S shortens it. Measured, never asserted.
+BENCH_HIL_S ?= 60
+.PHONY: bench-hil
+bench-hil: $(BIN)
+	@tools/bench/hil_bench.sh $(BIN) $(BENCH_HIL_S)

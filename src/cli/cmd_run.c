@@ -47,7 +47,14 @@ int cli_cmd_run(int argc, char **argv)
         (void)fprintf(stderr, "skidproof: %s\n", r.err);
         return r.status;
     }
-    if (summary_json_write(stdout, &f, path, &r.summary) != 0 || fflush(stdout) != 0) {
+    if (r.summary.unit_lost_time_s >= 0.0) {
+        (void)fprintf(stderr,
+                      "skidproof: warning: the external unit was lost at t = %.4f s (%d missed "
+                      "deadlines in a row): the brake in manual braking, antiskid inop, from "
+                      "then on\n",
+                      r.summary.unit_lost_time_s, r.rt != NULL ? r.rt->lost_after : 0);
+    }
+    if (summary_json_write_rt(stdout, &f, path, &r.summary, r.rt) != 0 || fflush(stdout) != 0) {
         (void)fprintf(stderr, "skidproof: stdout: write error\n");
         return CLI_EXIT_OUTPUT;
     }

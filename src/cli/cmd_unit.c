@@ -1,5 +1,5 @@
-/* cmd_unit.c -- `skidproof unit --listen unix:PATH|tcp:HOST:PORT`: the
- * controller served behind the HIL protocol (src/io/hil_server.h) as a
+/* cmd_unit.c -- `skidproof unit --listen unix:PATH|tcp:HOST:PORT|serial:DEVICE`:
+ * the controller served behind the HIL protocol (src/io/hil_server.h) as a
  * process of its own, for scenarios with abs_unit = external. */
 #include <signal.h>
 #include <stdio.h>
@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "hil_serial.h"
 #include "hil_server.h"
 #include "scenario_ini.h"
 
@@ -40,6 +41,7 @@ int cli_cmd_unit(int argc, char **argv)
     const char *params = NULL;
     memset(&o, 0, sizeof o);
     o.idle_timeout_us = 10000000;
+    o.baud = HIL_BAUD_DEFAULT;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         const char *v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -60,6 +62,12 @@ int cli_cmd_unit(int argc, char **argv)
                 return usage("--sessions needs a whole number >= 1, got", v);
             }
             o.sessions = (long)n;
+        } else if (strcmp(a, "--baud") == 0) {
+            long long n = number(v, 1200, 4000000);
+            if (n < 0 || !hil_baud_supported((long)n)) {
+                return usage("--baud needs a termios rate (1200 .. 4000000, e.g. 115200), got", v);
+            }
+            o.baud = (long)n;
         } else if (strcmp(a, "--timeout-us") == 0) {
             long long n = number(v, 1000, 3600000000LL);
             if (n < 0) {
@@ -72,7 +80,7 @@ int cli_cmd_unit(int argc, char **argv)
         i++;
     }
     if (listen == NULL) {
-        return usage("missing --listen unix:PATH|tcp:HOST:PORT", NULL);
+        return usage("missing --listen unix:PATH|tcp:HOST:PORT|serial:DEVICE", NULL);
     }
     char err[256];
     if (hil_endpoint_parse(listen, &o.kind, address, sizeof address, err, sizeof err) != 0) {

@@ -21,17 +21,20 @@ static int sim_failed(run_result_t *r, int rc, const char *name, const char *msg
 
 /* sim_run with the scenario's unit: linked, or external (abs_unit =
  * external) through a connection that lives for this run only. */
+static hil_client_t client; /* one run at a time per process; its real-time record */
+
 static int run_sim(const scenario_file_t *f, sim_trace_fn on_row, void *ctx, sim_summary_t *out,
                    char *msg, size_t len)
 {
+    client.rt.on = 0;
     if (!f->external.enabled) {
         return sim_run(&f->sc, on_row, ctx, out, msg, len);
     }
-    static hil_client_t client; /* one run at a time per process */
     sim_unit_ops_t ops;
     char why[RUN_ERR_MAX];
     memset(out, 0, sizeof *out);
-    if (hil_client_open(&client, &f->external, &ops, why, sizeof why) != 0) {
+    if (hil_client_open(&client, &f->external, f->sc.sim.control_period_s, &ops, why,
+                        sizeof why) != 0) {
         cli_set_msg(msg, len, "external unit: %s", why);
         return SIM_ERR_UNIT;
     }
@@ -64,6 +67,7 @@ int run_one(const scenario_file_t *f, const char *source_path, const char *out_d
 {
     char msg[RUN_ERR_MAX];
     memset(r, 0, sizeof *r);
+    r->rt = &client.rt;
     if (out_dir == NULL) {
         int rc = run_sim(f, NULL, NULL, &r->summary, msg, sizeof msg);
         return rc != SIM_OK ? sim_failed(r, rc, f->name, msg) : CLI_EXIT_OK;
@@ -96,7 +100,7 @@ int run_one(const scenario_file_t *f, const char *source_path, const char *out_d
     if (summary == NULL) {
         return output_failed(r, &set, out_dir, created_dir, msg);
     }
-    if (summary_json_write(summary, f, source_path, &r->summary) != 0) {
+    if (summary_json_write_rt(summary, f, source_path, &r->summary, r->rt) != 0) {
         char where[RUN_ERR_MAX];
         cli_set_msg(where, sizeof where, "%s/summary.json: write error", out_dir);
         return output_failed(r, &set, out_dir, created_dir, where);

@@ -8,6 +8,7 @@
 
 #include <stddef.h>
 
+#include "hil_client.h"
 #include "scenario_ini.h"
 #include "sim.h"
 
@@ -20,6 +21,7 @@
 typedef struct run_result {
     int status;            /* CLI_EXIT_* */
     sim_summary_t summary; /* valid when status is CLI_EXIT_OK */
+    const hil_rt_t *rt;    /* an external unit's real-time record (rt->on), else NULL */
     char err[RUN_ERR_MAX]; /* message when status != 0 */
 } run_result_t;
 

@@ -1,9 +1,11 @@
 /* hil_client.c -- see hil_client.h. */
 #include "hil_client.h"
 
+#include <errno.h>
 #include <stdio.h>
 #include <string.h>
-#include <unistd.h>
+#include <sys/prctl.h>
+#include <time.h>
 
 #include "abs_unit.h"
 #include "hil_params_id.h"
@@ -15,23 +17,52 @@ static int failed(char *err, size_t len, const char *what, int code)
     return -1;
 }
 
-/* One request and its reply of type `want`, with the same sequence number
- * and period. */
-static int exchange(hil_client_t *c, hil_msg_t *req, uint8_t want, hil_msg_t *rep,
-                    const char *what, char *err, size_t len)
+static int64_t now_ns(void)
 {
-    if (c->fd < 0) {
-        (void)snprintf(err, len, "%s: connection to the unit already closed", what);
-        return -1;
+    struct timespec ts;
+    (void)clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (int64_t)ts.tv_sec * 1000000000 + (int64_t)ts.tv_nsec;
+}
+
+static void sleep_until(int64_t t_ns)
+{
+    struct timespec ts = {(time_t)(t_ns / 1000000000), (long)(t_ns % 1000000000)};
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL) == EINTR) {
     }
-    req->seq = c->seq++;
-    int rc = hil_send(c->fd, req, c->timeout_us);
-    if (rc != HIL_OK) {
-        return failed(err, len, what, rc);
+}
+
+/* A real-time reply to an earlier request, come after its deadline: its
+ * response time is counted and it is dropped. */
+static int stale(hil_client_t *c, const hil_msg_t *req, const hil_msg_t *rep)
+{
+    if (!c->rt.on || rep->type != HIL_MSG_OUTPUT || rep->seq >= req->seq) {
+        return 0;
     }
-    rc = hil_recv(c->fd, rep, c->timeout_us);
-    if (rc != HIL_OK) {
-        return failed(err, len, what, rc);
+    if (req->seq - rep->seq < HIL_RT_RING) {
+        hil_hist_add(&c->rt.response_us, (now_ns() - c->rt.sent_ns[rep->seq % HIL_RT_RING]) / 1000);
+    }
+    c->rt.late_replies++;
+    return 1;
+}
+
+/* The reply to *req, of type `want`, with the same sequence number and
+ * period, complete before deadline_ns: 0, HIL_ERR_TIMEOUT (nothing else
+ * written), or -1 with why. */
+static int await_reply(hil_client_t *c, const hil_msg_t *req, uint8_t want, hil_msg_t *rep,
+                       int64_t deadline_ns, const char *what, char *err, size_t len)
+{
+    for (;;) {
+        int64_t left_us = (deadline_ns - now_ns()) / 1000;
+        int rc = left_us > 0 ? hil_recv(&c->link, rep, left_us) : HIL_ERR_TIMEOUT;
+        if (rc == HIL_ERR_TIMEOUT) {
+            return HIL_ERR_TIMEOUT;
+        }
+        if (rc != HIL_OK) {
+            return failed(err, len, what, rc);
+        }
+        if (!stale(c, req, rep)) {
+            break;
+        }
     }
     if (rep->type == HIL_MSG_ERROR) {
         (void)snprintf(err, len, "%s: the unit reported: %s", what,
@@ -49,6 +80,75 @@ static int exchange(hil_client_t *c, hil_msg_t *req, uint8_t want, hil_msg_t *re
         return -1;
     }
     return 0;
+}
+
+/* One request and its reply of type `want` within timeout_us. */
+static int exchange(hil_client_t *c, hil_msg_t *req, uint8_t want, hil_msg_t *rep,
+                    const char *what, char *err, size_t len)
+{
+    if (c->link.fd < 0) {
+        (void)snprintf(err, len, "%s: connection to the unit already closed", what);
+        return -1;
+    }
+    req->seq = c->seq++;
+    int rc = hil_send(&c->link, req, c->timeout_us);
+    if (rc != HIL_OK) {
+        return failed(err, len, what, rc);
+    }
+    rc = await_reply(c, req, want, rep, now_ns() + c->timeout_us * 1000, what, err, len);
+    return rc == HIL_ERR_TIMEOUT ? failed(err, len, what, rc) : rc;
+}
+
+/* A deadline missed: the valve keeps its command, or the unit is lost. */
+static int missed(hil_rt_t *rt)
+{
+    rt->missed++;
+    rt->consecutive++;
+    if (rt->consecutive > rt->max_consecutive) {
+        rt->max_consecutive = rt->consecutive;
+    }
+    if (rt->consecutive >= rt->lost_after) {
+        rt->lost = 1;
+        return SIM_UNIT_LOST;
+    }
+    return SIM_UNIT_MISSED;
+}
+
+/* FRAME at its release time, OUTPUT by the next one (hil_client.h). */
+static int rt_exchange(hil_client_t *c, hil_msg_t *req, hil_msg_t *rep, char *err, size_t len)
+{
+    hil_rt_t *rt = &c->rt;
+    if (!rt->started) {
+        rt->started = 1;
+        rt->period0 = req->period;
+        rt->t0_ns = now_ns();
+    }
+    /* from the period index: a period the unit misses (FM-35) keeps its slot */
+    const int64_t release = rt->t0_ns + (int64_t)(req->period - rt->period0) * rt->period_ns;
+    sleep_until(release);
+    const int64_t woke = now_ns();
+    hil_hist_add(&rt->jitter_us, (woke - release) / 1000);
+    if (woke >= release + rt->period_ns) {
+        rt->overruns++; /* the bench itself late by a period: its miss, not the unit's */
+    }
+    req->seq = c->seq++;
+    rt->sent_ns[req->seq % HIL_RT_RING] = woke;
+    rt->periods++;
+    /* bounded by timeout_us, not by the deadline: a frame cut off half way
+     * would put the stream out of step; a late send is a late reply */
+    int rc = hil_send(&c->link, req, c->timeout_us);
+    if (rc != HIL_OK) {
+        return failed(err, len, "FRAME", rc);
+    }
+    rc = await_reply(c, req, HIL_MSG_OUTPUT, rep, release + rt->period_ns, "FRAME", err, len);
+    if (rc == HIL_ERR_TIMEOUT) {
+        return missed(rt);
+    }
+    if (rc == 0) {
+        hil_hist_add(&rt->response_us, (now_ns() - woke) / 1000);
+        rt->consecutive = 0;
+    }
+    return rc;
 }
 
 static int check_config(const hil_client_t *c, const hil_msg_t *rep, const char *what,
@@ -108,8 +208,10 @@ static int client_step(void *ctx, uint32_t period, const abs_frame_t *in, const 
     req.period = period;
     req.frame = *in;
     req.exec = *x;
-    if (exchange(c, &req, HIL_MSG_OUTPUT, &rep, "FRAME", err, len) != 0) {
-        return -1;
+    int rc = c->rt.on ? rt_exchange(c, &req, &rep, err, len)
+                      : exchange(c, &req, HIL_MSG_OUTPUT, &rep, "FRAME", err, len);
+    if (rc != 0) {
+        return rc; /* missed, lost, or failed */
     }
     *out = rep.out;
     view->decel_mmps2 = rep.view.decel_mmps2;
@@ -121,40 +223,50 @@ static int client_step(void *ctx, uint32_t period, const abs_frame_t *in, const 
     return 0;
 }
 
-void hil_client_attach(hil_client_t *c, int fd, int64_t timeout_us, sim_unit_ops_t *ops)
+void hil_client_attach(hil_client_t *c, hil_link_t link, int64_t timeout_us,
+                       sim_unit_ops_t *ops)
 {
     memset(c, 0, sizeof *c);
-    c->fd = fd;
+    c->link = link;
     c->timeout_us = timeout_us;
+    hil_hist_clear(&c->rt.jitter_us);
+    hil_hist_clear(&c->rt.response_us);
     ops->ctx = c;
     ops->init = client_init;
     ops->step = client_step;
     ops->reset = client_reset;
 }
 
-int hil_client_open(hil_client_t *c, const hil_external_t *x, sim_unit_ops_t *ops, char *err,
-                    size_t err_len)
+int hil_client_open(hil_client_t *c, const hil_external_t *x, double control_period_s,
+                    sim_unit_ops_t *ops, char *err, size_t err_len)
 {
     memset(c, 0, sizeof *c);
-    c->fd = -1;
-    int fd = -1;
-    if (hil_connect(x->transport, x->address, x->timeout_us, &fd, err, err_len) != HIL_OK) {
+    c->link.fd = -1;
+    hil_link_t l;
+    if (hil_connect(x->transport, x->address, x->baud, x->timeout_us, &l, err, err_len) !=
+        HIL_OK) {
         return -1;
     }
-    hil_client_attach(c, fd, x->timeout_us, ops);
+    hil_client_attach(c, l, x->timeout_us, ops);
+    if (x->mode == HIL_MODE_REALTIME) {
+        c->rt.on = 1;
+        c->rt.period_ns = (int64_t)(control_period_s / x->pace * 1e9 + 0.5);
+        c->rt.lost_after = x->lost_after;
+        /* the default 50 us timer slack of Linux would be jitter of its own */
+        (void)prctl(PR_SET_TIMERSLACK, 1000UL, 0UL, 0UL, 0UL);
+    }
     return 0;
 }
 
 void hil_client_close(hil_client_t *c)
 {
-    if (c->fd < 0) {
+    if (c->link.fd < 0) {
         return;
     }
     hil_msg_t bye;
     memset(&bye, 0, sizeof bye);
     bye.type = HIL_MSG_BYE;
     bye.seq = c->seq++;
-    (void)hil_send(c->fd, &bye, c->timeout_us); /* the unit may be gone already */
-    (void)close(c->fd);
-    c->fd = -1;
+    (void)hil_send(&c->link, &bye, c->timeout_us); /* the unit may be gone already */
+    hil_link_close(&c->link);
 }

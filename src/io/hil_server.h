@@ -10,7 +10,8 @@
  * the session. A request that does not decode, is out of sequence or comes
  * before HELLO is answered by ERROR and the connection is closed (the
  * stream can no longer be trusted to be in step); silence longer than
- * idle_timeout_us closes it too. The server then waits for the next one.
+ * idle_timeout_us closes it too. The server then waits for the next one
+ * (on a serial line: the next byte, after dropping what the line holds).
  */
 #ifndef SKIDPROOF_HIL_SERVER_H
 #define SKIDPROOF_HIL_SERVER_H
@@ -25,6 +26,7 @@
 typedef struct hil_server_opts {
     hil_transport_kind_t kind;
     const char *address;
+    long baud;               /* serial: the line's rate (hil_serial.h) */
     abs_params_t params;     /* the unit's parameter set; io comes from HELLO */
     int64_t idle_timeout_us; /* longest silence inside a session */
     long sessions;           /* return after this many sessions; 0 = serve until signalled */
@@ -36,8 +38,8 @@ typedef struct hil_session_result {
     int end;        /* HIL_OK (BYE) or the HIL_ERR_* that ended it */
 } hil_session_result_t;
 
-/* Serves one connected descriptor until BYE, an error, or silence. */
-void hil_serve_session(int fd, const abs_params_t *params, int64_t idle_timeout_us,
+/* Serves one connection until BYE, an error, or silence. */
+void hil_serve_session(hil_link_t *l, const abs_params_t *params, int64_t idle_timeout_us,
                        hil_session_result_t *r);
 
 /* Listens on the endpoint and serves sessions one after the other, a line

@@ -1,5 +1,7 @@
 /* hil_transport.c -- see hil_transport.h. */
+#define _GNU_SOURCE /* ppoll: waits to the microsecond, for real-time deadlines */
 #include "hil_transport.h"
+#include "hil_serial.h"
 
 #include <arpa/inet.h>
 #include <errno.h>
@@ -14,16 +16,37 @@
 #include <time.h>
 #include <unistd.h>
 
-static int64_t now_us(void)
+static int64_t now_ns(void)
 {
     struct timespec ts;
     (void)clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (int64_t)ts.tv_sec * 1000000 + (int64_t)ts.tv_nsec / 1000;
+    return (int64_t)ts.tv_sec * 1000000000 + (int64_t)ts.tv_nsec;
+}
+
+static int64_t now_us(void)
+{
+    return now_ns() / 1000;
+}
+
+hil_link_t hil_link_socket(int fd)
+{
+    hil_link_t l;
+    memset(&l, 0, sizeof l);
+    l.fd = fd;
+    return l;
+}
+
+void hil_link_close(hil_link_t *l)
+{
+    if (l->fd >= 0) {
+        (void)close(l->fd);
+    }
+    l->fd = -1;
+    l->rx_have = 0;
 }
 
 /* Waits for events on fd until the deadline: 1 ready, 0 timeout, -1 error.
- * poll counts milliseconds: the remainder is rounded up, never down to a
- * busy 0 ms wait. */
+ * ppoll, not poll: poll counts whole milliseconds, half a control period. */
 static int wait_fd(int fd, short events, int64_t deadline_us)
 {
     for (;;) {
@@ -31,9 +54,12 @@ static int wait_fd(int fd, short events, int64_t deadline_us)
         if (left <= 0) {
             return 0;
         }
-        int64_t ms = (left + 999) / 1000;
+        if (left > 60000000) {
+            left = 60000000;
+        }
+        struct timespec ts = {(time_t)(left / 1000000), (long)(left % 1000000) * 1000L};
         struct pollfd p = {fd, events, 0};
-        int rc = poll(&p, 1, ms > 60000 ? 60000 : (int)ms);
+        int rc = ppoll(&p, 1, &ts, NULL);
         if (rc > 0) {
             return 1;
         }
@@ -60,8 +86,12 @@ int hil_endpoint_parse(const char *spec, hil_transport_kind_t *kind, char *addre
     } else if (strncmp(spec, "tcp:", 4) == 0) {
         *kind = HIL_TRANSPORT_TCP;
         rest = spec + 4;
+    } else if (strncmp(spec, "serial:", 7) == 0) {
+        *kind = HIL_TRANSPORT_SERIAL;
+        rest = spec + 7;
     } else {
-        set_err(err, err_len, "endpoint '%s': expected unix:PATH or tcp:HOST:PORT%s", spec, "");
+        set_err(err, err_len, "endpoint '%s': expected unix:PATH, tcp:HOST:PORT or "
+                "serial:DEVICE%s", spec, "");
         return -1;
     }
     size_t n = strlen(rest);
@@ -164,7 +194,7 @@ int hil_listen(hil_transport_kind_t kind, const char *address, char *err, size_t
     return fd;
 }
 
-int hil_accept(int listen_fd, int64_t timeout_us, int *fd)
+int hil_accept(int listen_fd, int64_t timeout_us, hil_link_t *l)
 {
     int w = wait_fd(listen_fd, POLLIN, now_us() + timeout_us);
     if (w <= 0) {
@@ -174,13 +204,20 @@ int hil_accept(int listen_fd, int64_t timeout_us, int *fd)
     if (c < 0) {
         return HIL_ERR_IO;
     }
-    *fd = c;
+    /* the unit's replies too: one small frame each (a Unix socket refuses
+     * the option, harmlessly) */
+    int one = 1;
+    (void)setsockopt(c, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+    *l = hil_link_socket(c);
     return HIL_OK;
 }
 
-int hil_connect(hil_transport_kind_t kind, const char *address, int64_t timeout_us, int *fd,
-                char *err, size_t err_len)
+int hil_connect(hil_transport_kind_t kind, const char *address, long baud, int64_t timeout_us,
+                hil_link_t *l, char *err, size_t err_len)
 {
+    if (kind == HIL_TRANSPORT_SERIAL) {
+        return hil_serial_open(address, baud, timeout_us, l, err, err_len);
+    }
     struct sockaddr_storage ss;
     socklen_t sl = 0;
     if (endpoint_sockaddr(kind, address, &ss, &sl) != 0) {
@@ -199,7 +236,7 @@ int hil_connect(hil_transport_kind_t kind, const char *address, int64_t timeout_
          * refused (no listener yet) or accepted into the backlog */
         if (connect(s, (struct sockaddr *)&ss, sl) == 0) {
             tcp_nodelay(kind, s);
-            *fd = s;
+            *l = hil_link_socket(s);
             return HIL_OK;
         }
         int e = errno;
@@ -214,77 +251,125 @@ int hil_connect(hil_transport_kind_t kind, const char *address, int64_t timeout_
     }
 }
 
-int hil_write_all(int fd, const uint8_t *b, size_t n, int64_t timeout_us)
+/* A serial line's bytes take their line time, behind those still on the
+ * wire: the write returns when the last one would have left, and its
+ * bytes are delivered then (a receiver decodes only whole frames, so the
+ * frame is complete at the same time as on a real line). */
+static int line_time(hil_link_t *l, size_t n, int64_t deadline_us)
+{
+    if (l->byte_ns <= 0) {
+        return HIL_OK;
+    }
+    int64_t start = now_ns();
+    if (l->line_free_ns > start) {
+        start = l->line_free_ns;
+    }
+    int64_t end = start + (int64_t)n * l->byte_ns;
+    if (end / 1000 > deadline_us) {
+        return HIL_ERR_TIMEOUT;
+    }
+    struct timespec ts = {(time_t)(end / 1000000000), (long)(end % 1000000000)};
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL) == EINTR) {
+    }
+    l->line_free_ns = end;
+    return HIL_OK;
+}
+
+static ssize_t put(const hil_link_t *l, const uint8_t *b, size_t n)
+{
+    return l->tty ? write(l->fd, b, n) : send(l->fd, b, n, MSG_NOSIGNAL);
+}
+
+int hil_write_all(hil_link_t *l, const uint8_t *b, size_t n, int64_t timeout_us)
 {
     const int64_t deadline = now_us() + timeout_us;
+    int rc = line_time(l, n, deadline);
+    if (rc != HIL_OK) {
+        return rc;
+    }
     size_t done = 0;
     while (done < n) {
-        int w = wait_fd(fd, POLLOUT, deadline);
+        int w = wait_fd(l->fd, POLLOUT, deadline);
         if (w <= 0) {
             return w == 0 ? HIL_ERR_TIMEOUT : HIL_ERR_IO;
         }
-        ssize_t k = send(fd, b + done, n - done, MSG_NOSIGNAL);
+        ssize_t k = put(l, b + done, n - done);
         if (k < 0) {
             if (errno == EINTR || errno == EAGAIN) {
                 continue;
             }
-            return errno == EPIPE || errno == ECONNRESET ? HIL_ERR_CLOSED : HIL_ERR_IO;
+            /* a tty whose other end is gone answers EIO */
+            return errno == EPIPE || errno == ECONNRESET || (l->tty && errno == EIO)
+                       ? HIL_ERR_CLOSED
+                       : HIL_ERR_IO;
         }
         done += (size_t)k;
     }
     return HIL_OK;
 }
 
-int hil_send(int fd, const hil_msg_t *m, int64_t timeout_us)
+int hil_send(hil_link_t *l, const hil_msg_t *m, int64_t timeout_us)
 {
     uint8_t b[HIL_MAX_FRAME];
     size_t n = hil_encode(m, b, sizeof b);
     if (n == 0) {
         return HIL_ERR_TYPE;
     }
-    return hil_write_all(fd, b, n, timeout_us);
+    return hil_write_all(l, b, n, timeout_us);
 }
 
 /* Reads exactly n bytes before the deadline. */
-static int read_exact(int fd, uint8_t *b, size_t n, int64_t deadline_us)
+/* Reads into the link's receive buffer until it holds n bytes, never more
+ * (the next frame's bytes stay in the stream). A timeout keeps what has
+ * come: the next hil_recv goes on with the same frame, so a reply that
+ * misses its deadline half way (real-time mode) leaves the stream in step. */
+static int fill_to(hil_link_t *l, size_t n, int64_t deadline_us)
 {
-    size_t done = 0;
-    while (done < n) {
-        int w = wait_fd(fd, POLLIN, deadline_us);
+    while (l->rx_have < n) {
+        int w = wait_fd(l->fd, POLLIN, deadline_us);
         if (w <= 0) {
             return w == 0 ? HIL_ERR_TIMEOUT : HIL_ERR_IO;
         }
-        ssize_t k = recv(fd, b + done, n - done, 0);
+        uint8_t *b = l->rx + l->rx_have;
+        size_t want = n - l->rx_have;
+        ssize_t k = l->tty ? read(l->fd, b, want) : recv(l->fd, b, want, 0);
         if (k == 0) {
-            return HIL_ERR_CLOSED;
+            return HIL_ERR_CLOSED; /* a socket's end of stream, a tty's hang-up */
         }
         if (k < 0) {
             if (errno == EINTR || errno == EAGAIN) {
                 continue;
             }
-            return errno == ECONNRESET ? HIL_ERR_CLOSED : HIL_ERR_IO;
+            return errno == ECONNRESET || (l->tty && errno == EIO) ? HIL_ERR_CLOSED : HIL_ERR_IO;
         }
-        done += (size_t)k;
+        l->rx_have += (size_t)k;
     }
     return HIL_OK;
 }
 
-int hil_recv(int fd, hil_msg_t *m, int64_t timeout_us)
+int hil_wait_readable(const hil_link_t *l, int64_t timeout_us)
+{
+    int w = wait_fd(l->fd, POLLIN, now_us() + timeout_us);
+    return w > 0 ? HIL_OK : (w == 0 ? HIL_ERR_TIMEOUT : HIL_ERR_IO);
+}
+
+int hil_recv(hil_link_t *l, hil_msg_t *m, int64_t timeout_us)
 {
     const int64_t deadline = now_us() + timeout_us;
-    uint8_t b[HIL_MAX_FRAME];
-    int rc = read_exact(fd, b, HIL_HEADER_SIZE, deadline);
+    int rc = fill_to(l, HIL_HEADER_SIZE, deadline);
     if (rc != HIL_OK) {
         return rc;
     }
     size_t size = 0;
-    rc = hil_header_check(b, HIL_HEADER_SIZE, &size);
-    if (rc != HIL_OK) {
-        return rc; /* bad magic, version, type or length: nothing more is read */
+    rc = hil_header_check(l->rx, HIL_HEADER_SIZE, &size);
+    if (rc == HIL_OK) {
+        rc = fill_to(l, size, deadline);
+        if (rc == HIL_ERR_TIMEOUT) {
+            return rc; /* the rest of this frame may still come */
+        }
     }
-    rc = read_exact(fd, b + HIL_HEADER_SIZE, size - HIL_HEADER_SIZE, deadline);
-    if (rc != HIL_OK) {
-        return rc;
-    }
-    return hil_decode(b, size, m);
+    /* bad magic, version, type or length: nothing more is read; a whole
+     * frame, or a stream that ended: the buffer starts afresh */
+    l->rx_have = 0;
+    return rc == HIL_OK ? hil_decode(l->rx, size, m) : rc;
 }

@@ -5,6 +5,7 @@
 
 #include "abs_config.h"
 #include "hil_external.h"
+#include "hil_serial.h"
 #include "scenario_ini.h"
 
 typedef struct section_blurb {
@@ -144,22 +145,35 @@ static int write_abs_section(FILE *fp, const scenario_file_t *defaults)
 /* [external] is parsed by hil_external_set (src/io/hil_external.c). */
 static int write_external_section(FILE *fp)
 {
-    char range[64];
-    (void)snprintf(range, sizeof range, "[%d, %d]", HIL_TIMEOUT_US_MIN, HIL_TIMEOUT_US_MAX);
     int rc = fputs("\n### [external]\n\nThe unit of abs_unit = external: the controller served "
-                   "by `skidproof unit --listen` (or any unit speaking docs/protocol.md), run in "
-                   "lock-step. Required with abs_unit = external, refused otherwise.\n\n"
+                   "by `skidproof unit --listen` (or any unit speaking docs/protocol.md). "
+                   "Required with abs_unit = external, refused otherwise.\n\n"
                    "| key | type | unit | default | range | description |\n"
                    "|---|---|---|---|---|---|\n"
-                   "| `transport` | enum | - | unix | unix, tcp | byte stream to the unit "
-                   "(serial: not implemented yet) |\n"
-                   "| `address` | text | - | (none) | 1..107 characters | socket path (unix) or "
-                   "IPv4-address:port (tcp), e.g. 127.0.0.1:5017 |\n", fp) < 0;
-    rc |= fprintf(fp, "| `timeout_us` | integer | us | %d | %s | bound of every wait for the "
-                  "unit (connect, each reply); a late reply ends the run |\n",
-                  HIL_TIMEOUT_US_DEFAULT, range) < 0;
-    rc |= fputs("| `mode` | enum | - | lockstep | lockstep | the plant waits for each reply "
-                "(realtime: not implemented yet) |\n", fp) < 0;
+                   "| `transport` | enum | - | unix | unix, tcp, serial | byte stream to the "
+                   "unit |\n"
+                   "| `address` | text | - | (none) | 1..107 characters | socket path (unix), "
+                   "IPv4-address:port (tcp), e.g. 127.0.0.1:5017, or the serial device "
+                   "(serial: a port, or the link `skidproof unit --listen serial:PATH` made) |\n",
+                   fp) < 0;
+    rc |= fprintf(fp, "| `baud` | integer | bit/s | %ld | a termios rate 1200..4000000 | serial: "
+                  "line rate, 8N1; each frame takes 10 bits a byte on the line |\n",
+                  (long)HIL_BAUD_DEFAULT) < 0;
+    rc |= fprintf(fp, "| `timeout_us` | integer | us | %d | [%d, %d] | bound of every wait for "
+                  "the unit (connect, HELLO; in lockstep each reply); a late reply ends a "
+                  "lockstep run |\n", HIL_TIMEOUT_US_DEFAULT, HIL_TIMEOUT_US_MIN,
+                  HIL_TIMEOUT_US_MAX) < 0;
+    rc |= fputs("| `mode` | enum | - | lockstep | lockstep, realtime | lockstep: the plant waits "
+                "for each reply (deterministic); realtime: one control period per period of "
+                "wall time / pace, a reply after its period's end is a missed deadline |\n",
+                fp) < 0;
+    rc |= fprintf(fp, "| `pace` | real | - | 1 | [%g, %g] | realtime: plant periods per period "
+                  "of wall time (2: twice as fast as real time) |\n", HIL_PACE_MIN,
+                  HIL_PACE_MAX) < 0;
+    rc |= fprintf(fp, "| `lost_after` | integer | periods | %d | [%d, %d] | realtime: "
+                  "consecutive missed deadlines that declare the unit lost (then: the brake "
+                  "in its safe state, docs/protocol.md) |\n", HIL_LOST_AFTER_DEFAULT,
+                  HIL_LOST_AFTER_MIN, HIL_LOST_AFTER_MAX) < 0;
     return rc ? -1 : 0;
 }
 

@@ -25,8 +25,50 @@ static void write_touchdown(json_writer_t *w, const sim_summary_t *s)
     json_object_end(w);
 }
 
+static void write_quantiles(json_writer_t *w, const char *key, const hil_hist_t *h)
+{
+    json_key_object_begin(w, key);
+    json_key_int(w, "samples", (long)h->n);
+    json_key_int(w, "p50", (long)hil_hist_quantile(h, 0.50));
+    json_key_int(w, "p99", (long)hil_hist_quantile(h, 0.99));
+    json_key_int(w, "max", (long)h->max_us);
+    json_object_end(w);
+}
+
+/* The bench's record of a real-time run (docs/protocol.md "Real time"). */
+static void write_realtime(json_writer_t *w, const scenario_file_t *f, const sim_summary_t *s,
+                           const hil_rt_t *rt)
+{
+    static const char *const kinds[] = {"unix", "tcp", "serial"};
+    json_key_object_begin(w, "external");
+    json_key_string(w, "mode", "realtime");
+    json_key_string(w, "transport", kinds[f->external.transport]);
+    if (f->external.transport == HIL_TRANSPORT_SERIAL) {
+        json_key_int(w, "baud", f->external.baud);
+    }
+    json_key_double(w, "pace", f->external.pace);
+    json_key_double(w, "wall_period_s", (double)rt->period_ns * 1e-9);
+    json_key_int(w, "periods", rt->periods);
+    json_key_int(w, "missed_deadlines", s->unit_missed_periods);
+    json_key_int(w, "late_replies", rt->late_replies);
+    json_key_int(w, "bench_overruns", rt->overruns);
+    json_key_int(w, "max_consecutive_misses", rt->max_consecutive);
+    json_key_int(w, "lost_after", rt->lost_after);
+    json_key_bool(w, "unit_lost", s->unit_lost_time_s >= 0.0);
+    json_key_double(w, "unit_lost_time_s", s->unit_lost_time_s);
+    write_quantiles(w, "jitter_us", &rt->jitter_us);
+    write_quantiles(w, "response_us", &rt->response_us);
+    json_object_end(w);
+}
+
 int summary_json_write(FILE *fp, const scenario_file_t *f, const char *source_path,
                        const sim_summary_t *s)
+{
+    return summary_json_write_rt(fp, f, source_path, s, NULL);
+}
+
+int summary_json_write_rt(FILE *fp, const scenario_file_t *f, const char *source_path,
+                          const sim_summary_t *s, const hil_rt_t *rt)
 {
     json_writer_t w;
     json_begin(&w, fp);
@@ -99,6 +141,9 @@ int summary_json_write(FILE *fp, const scenario_file_t *f, const char *source_pa
     json_object_end(&w);
     json_key_double(&w, "end_time_s", s->end_time_s);
     json_key_int(&w, "plant_steps", s->plant_steps);
+    if (rt != NULL && rt->on) {
+        write_realtime(&w, f, s, rt);
+    }
     json_end(&w);
     return json_ok(&w) ? 0 : -1;
 }

@@ -12,6 +12,7 @@
 
 #include <stdio.h>
 
+#include "hil_client.h"
 #include "scenario_ini.h"
 #include "sim.h"
 
@@ -21,5 +22,11 @@ const char *summary_abs_unit_name(sim_abs_kind_t kind);
 /* 0 ok, -1 on write error. source_path may be NULL. */
 int summary_json_write(FILE *fp, const scenario_file_t *f, const char *source_path,
                        const sim_summary_t *s);
+
+/* The same, with an "external" record of a real-time run of an external
+ * unit when rt is not NULL and rt->on (a lock-step run has none: its
+ * summary is byte-identical to the linked unit's). */
+int summary_json_write_rt(FILE *fp, const scenario_file_t *f, const char *source_path,
+                          const sim_summary_t *s, const hil_rt_t *rt);
 
 #endif /* SKIDPROOF_SUMMARY_JSON_H */

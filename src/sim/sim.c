@@ -54,6 +54,9 @@ typedef struct sim_run_ctx {
     int reset_done;       /* the injected unit reset (FM-36) has happened */
     const sim_unit_ops_t *ext; /* external unit, or NULL for the linked controller */
     sim_unit_view_t view;      /* the external unit's view after the last period */
+    abs_output_t unit_out;     /* the external unit's last reply, as it gave it */
+    long unit_missed;          /* periods the external unit's reply missed its deadline */
+    double unit_lost_t;        /* run time the external unit was declared lost, -1 */
     uint32_t period;           /* control periods begun, the index sent to an external unit */
 } sim_run_ctx_t;
 
@@ -266,7 +269,7 @@ static int unit_period(sim_run_ctx_t *c, char *err, size_t len)
     c->hw.last = fr; /* a stuck count holds what the counter delivered */
     c->wow = fr.weight_on_wheels;
     memset(&c->out, 0, sizeof c->out);
-    if (c->ext != NULL) {
+    if (c->ext != NULL && c->unit_lost_t < 0.0) {
         char why[200];
         if (!c->reset_done && hwio_fault_active(f->unit_reset_time_s, t)) {
             c->reset_done = 1;
@@ -274,12 +277,31 @@ static int unit_period(sim_run_ctx_t *c, char *err, size_t len)
                 return fail(err, len, SIM_ERR_UNIT, "external unit failed at reset", why);
             }
         }
-        if (c->ext->step(c->ext->ctx, period, &fr, &x, &c->out, &c->view, why, sizeof why) != 0) {
+        int rc = c->ext->step(c->ext->ctx, period, &fr, &x, &c->out, &c->view, why, sizeof why);
+        if (rc < 0) {
             char at[300];
             (void)snprintf(at, sizeof at, "%s (control period %lu, t = %.4f s)", why,
                            (unsigned long)period, t);
             return fail(err, len, SIM_ERR_UNIT, "external unit failed", at);
         }
+        if (rc == SIM_UNIT_MISSED) {
+            c->unit_missed++;
+            c->out = c->unit_out; /* the drive holds the last command it was given */
+        } else if (rc == SIM_UNIT_LOST) {
+            c->unit_missed++;
+            c->unit_lost_t = t; /* not called again: the safe state below from now on */
+        } else {
+            c->unit_out = c->out;
+        }
+    }
+    if (c->unit_lost_t >= 0.0) {
+        /* the lost unit's safe state: manual braking, annunciated */
+        memset(&c->out, 0, sizeof c->out);
+        memset(&c->view, 0, sizeof c->view);
+        c->out.valve_dac = hwio_pedal_to_dac(fr.pedal_adc);
+        c->out.antiskid_inop = 1u;
+    } else if (c->ext != NULL) {
+        /* the external unit's output stands */
     } else if (sc->abs_unit == SIM_ABS_ON) {
         if (!c->reset_done && hwio_fault_active(f->unit_reset_time_s, t)) {
             c->reset_done = 1;
@@ -404,6 +426,7 @@ static int setup(sim_run_ctx_t *c, const scenario_t *sc, const sim_unit_ops_t *e
     pulse_faults_init(&c->pulses, (uint32_t)sc->fault_params.fault_seed);
     c->first_fault_t = -1.0;
     c->first_inop_t = -1.0;
+    c->unit_lost_t = -1.0;
     sys_monitor_init(&c->sys, sc->abs_unit != SIM_ABS_IDEAL);
     c->annunciated_t = -1.0;
     metrics_init(&c->met, &sc->plant);
@@ -458,6 +481,8 @@ static void summarise(const sim_run_ctx_t *c, int stopped, double stop_x, double
     out->violations = sys.violated;
     out->end_time_s = c->plant.time_s;
     out->plant_steps = c->steps;
+    out->unit_missed_periods = c->unit_missed;
+    out->unit_lost_time_s = c->unit_lost_t;
 }
 
 int sim_run_single_with_unit(const scenario_t *sc, const sim_unit_ops_t *unit,

@@ -127,6 +127,8 @@ typedef struct sim_summary {
                                       onset (-1 if no fault injected or never annunciated) */
     double end_time_s;             /* run time at the end */
     long plant_steps;              /* plant steps integrated (this run only) */
+    long unit_missed_periods;      /* external unit, real time: periods its reply was late */
+    double unit_lost_time_s;       /* run time the external unit was declared lost (-1 if not) */
 } sim_summary_t;
 
 /* The unit's own view after a period (the trace columns unit_decel_mps2,
@@ -141,11 +143,19 @@ typedef struct sim_unit_view {
     uint8_t modulating;
 } sim_unit_view_t;
 
-/* A unit outside the simulator (abs_unit = external), called in lock-step
- * in place of abs_init/abs_step: the simulator knows it only by these
- * functions, so it needs nothing of the transport (src/io implements them).
- * Each returns 0, or nonzero with a message in err: the run then ends with
- * SIM_ERR_UNIT. */
+/* A unit outside the simulator (abs_unit = external), called in place of
+ * abs_init/abs_step: the simulator knows it only by these functions, so it
+ * needs nothing of the transport or the wall clock (src/io implements
+ * them). Each returns 0, or a negative value with a message in err: the
+ * run then ends with SIM_ERR_UNIT. step may also return (real-time mode)
+ * SIM_UNIT_MISSED: no reply by the period's deadline, the valve drive
+ * keeps the unit's last output, as a servo amplifier holds its last
+ * command; or SIM_UNIT_LOST: the unit is declared lost (lost_after misses
+ * in a row), and from this period on the brake is in the lost unit's safe
+ * state: the pedal straight to the valve, antiskid inop annunciated (the
+ * manual braking of abs_unit = off), the unit no longer called. */
+#define SIM_UNIT_MISSED 1
+#define SIM_UNIT_LOST 2
 typedef struct sim_unit_ops {
     void *ctx;
     /* abs_init with *p (its io filled from the scenario) */

@@ -10,8 +10,9 @@
  * linked controller, once through hil_client. The trace rows and the
  * summary are written with the same writers as `skidproof run --out`
  * (trace_csv, summary_json; "source" left out, the one line that names the
- * file) and compared byte for byte, over a Unix socket and over TCP
- * loopback. One more run adds the injected unit reset (FM-36, the RESET
+ * file) and compared byte for byte, over a Unix socket, over TCP
+ * loopback and over a serial line (a pty pair at 4 Mbaud, each frame held
+ * for its line time). One more run adds the injected unit reset (FM-36, the RESET
  * message) and a missed period (FM-35, a period index skipped on the wire).
  */
 #include <setjmp.h>
@@ -64,6 +65,27 @@ static void run_to_bytes(const scenario_file_t *f, const sim_unit_ops_t *unit, r
     assert_int_equal(fclose(sj), 0);
 }
 
+/* The linked controller's run of a scenario file, made once and kept for
+ * the other transports (the process ends after the tests). */
+static const run_bytes_t *linked_run(const char *path, const scenario_file_t *f)
+{
+    static struct {
+        char path[256];
+        run_bytes_t bytes;
+    } cache[32];
+    static size_t n;
+    for (size_t i = 0; i < n; i++) {
+        if (strcmp(cache[i].path, path) == 0) {
+            return &cache[i].bytes;
+        }
+    }
+    assert_true(n < sizeof cache / sizeof cache[0]);
+    assert_true(strlen(path) < sizeof cache[n].path);
+    (void)strcpy(cache[n].path, path);
+    run_to_bytes(f, NULL, &cache[n].bytes);
+    return &cache[n++].bytes;
+}
+
 /* Socket paths live in the scratch dir: they must fit sun_path. */
 static void set_address(hil_external_t *x, const char *a)
 {
@@ -72,9 +94,10 @@ static void set_address(hil_external_t *x, const char *a)
     memcpy(x->address, a, n + 1);
 }
 
-/* A unit process serving `sessions` runs on the endpoint. */
-static pid_t start_unit(hil_transport_kind_t kind, const char *address, const abs_params_t *p,
-                        long sessions)
+/* A unit process serving `sessions` runs on the endpoint (baud: the
+ * serial line's rate). */
+static pid_t start_unit_baud(hil_transport_kind_t kind, const char *address, long baud,
+                             const abs_params_t *p, long sessions)
 {
     (void)fflush(NULL); /* the child exits with exit(): nothing buffered twice */
     pid_t pid = fork();
@@ -84,6 +107,7 @@ static pid_t start_unit(hil_transport_kind_t kind, const char *address, const ab
         char err[256];
         o.kind = kind;
         o.address = address;
+        o.baud = baud;
         o.params = *p;
         o.idle_timeout_us = 5000000;
         o.sessions = sessions;
@@ -91,6 +115,13 @@ static pid_t start_unit(hil_transport_kind_t kind, const char *address, const ab
         exit(hil_serve(&o, NULL, err, sizeof err) == 0 ? 0 : 3);
     }
     return pid;
+}
+
+/* A unit process serving `sessions` runs on the endpoint. */
+static pid_t start_unit(hil_transport_kind_t kind, const char *address, const abs_params_t *p,
+                        long sessions)
+{
+    return start_unit_baud(kind, address, 0, p, sessions);
 }
 
 static void wait_unit(pid_t pid)
@@ -102,7 +133,7 @@ static void wait_unit(pid_t pid)
 }
 
 static void compare_one(const char *path, hil_transport_kind_t kind, const char *address,
-                        int with_unit_faults)
+                        long baud, int with_unit_faults)
 {
     static scenario_file_t f;
     char err[512];
@@ -117,18 +148,24 @@ static void compare_one(const char *path, hil_transport_kind_t kind, const char 
         f.sc.faults.pressure_zero_time_s = 1.0;
     }
     run_bytes_t on, ext;
-    run_to_bytes(&f, NULL, &on);
+    const run_bytes_t *linked = &on;
+    if (with_unit_faults) {
+        run_to_bytes(&f, NULL, &on);
+    } else {
+        linked = linked_run(path, &f); /* the same for every transport */
+    }
 
-    pid_t pid = start_unit(kind, address, &f.sc.abs, 1);
+    pid_t pid = start_unit_baud(kind, address, baud, &f.sc.abs, 1);
     hil_external_t x;
     hil_external_default(&x);
     x.enabled = 1;
     x.transport = kind;
+    x.baud = baud;
     set_address(&x, address);
     x.timeout_us = 2000000;
     static hil_client_t c;
     sim_unit_ops_t ops;
-    if (hil_client_open(&c, &x, &ops, err, sizeof err) != 0) {
+    if (hil_client_open(&c, &x, f.sc.sim.control_period_s, &ops, err, sizeof err) != 0) {
         (void)kill(pid, SIGKILL);
         fail_msg("connect: %s", err);
     }
@@ -136,25 +173,27 @@ static void compare_one(const char *path, hil_transport_kind_t kind, const char 
     hil_client_close(&c);
     wait_unit(pid);
 
-    assert_true(on.trace_len > 1000);
-    assert_int_equal(on.trace_len, ext.trace_len);
-    assert_memory_equal(on.trace, ext.trace, on.trace_len);
-    assert_int_equal(on.summary_len, ext.summary_len);
-    assert_memory_equal(on.summary, ext.summary, on.summary_len);
-    free(on.trace);
-    free(on.summary);
+    assert_true(linked->trace_len > 1000);
+    assert_int_equal(linked->trace_len, ext.trace_len);
+    assert_memory_equal(linked->trace, ext.trace, linked->trace_len);
+    assert_int_equal(linked->summary_len, ext.summary_len);
+    assert_memory_equal(linked->summary, ext.summary, linked->summary_len);
+    if (with_unit_faults) {
+        free(on.trace);
+        free(on.summary);
+    }
     free(ext.trace);
     free(ext.summary);
 }
 
 /* Every abs=on scenario of the default campaign (the top-level scenarios/ files named _on.ini). */
-static void compare_campaign(hil_transport_kind_t kind, const char *address)
+static void compare_campaign(hil_transport_kind_t kind, const char *address, long baud)
 {
     glob_t g;
     assert_int_equal(glob("scenarios/*_on.ini", 0, NULL, &g), 0);
     assert_true(g.gl_pathc >= 5);
     for (size_t i = 0; i < g.gl_pathc; i++) {
-        compare_one(g.gl_pathv[i], kind, address, 0);
+        compare_one(g.gl_pathv[i], kind, address, baud, 0);
     }
     globfree(&g);
 }
@@ -164,8 +203,8 @@ static void unix_socket_identical(void **state)
     (void)state;
     char sock[TEST_PATH_MAX + 16];
     (void)snprintf(sock, sizeof sock, "%s/u.sock", g_dir);
-    compare_campaign(HIL_TRANSPORT_UNIX, sock);
-    compare_one("scenarios/wet_on.ini", HIL_TRANSPORT_UNIX, sock, 1); /* RESET, skipped period */
+    compare_campaign(HIL_TRANSPORT_UNIX, sock, 0);
+    compare_one("scenarios/wet_on.ini", HIL_TRANSPORT_UNIX, sock, 0, 1); /* RESET, skipped period */
 }
 
 static void tcp_loopback_identical(void **state)
@@ -173,7 +212,66 @@ static void tcp_loopback_identical(void **state)
     (void)state;
     char addr[64];
     (void)snprintf(addr, sizeof addr, "127.0.0.1:%d", 20000 + (int)(getpid() % 20000));
-    compare_campaign(HIL_TRANSPORT_TCP, addr);
+    compare_campaign(HIL_TRANSPORT_TCP, addr, 0);
+}
+
+/* The unit makes a pty pair and links it at the path; the simulator opens
+ * the link as it would a bench's serial port. 4 Mbaud: the fastest termios
+ * rate, the line time of a frame about 85 us. The line time makes a run
+ * wait, not compute: the scenarios are shared out to SERIAL_SHARES
+ * processes at once, each with its own unit and line (this binary again,
+ * with --serial-share k, in a process of its own so that its cmocka state
+ * and its report are its own). */
+#define SERIAL_SHARES 6
+
+static int g_share = -1; /* the share a --serial-share process runs */
+
+static void serial_share(void **state)
+{
+    (void)state;
+    char tty[TEST_PATH_MAX + 32];
+    (void)snprintf(tty, sizeof tty, "%s/unit%d.tty", g_dir, g_share);
+    glob_t g;
+    assert_int_equal(glob("scenarios/*_on.ini", 0, NULL, &g), 0);
+    for (size_t i = (size_t)g_share; i < g.gl_pathc; i += SERIAL_SHARES) {
+        compare_one(g.gl_pathv[i], HIL_TRANSPORT_SERIAL, tty, 4000000L, 0);
+    }
+    globfree(&g);
+    if (g_share == 0) {
+        compare_one("scenarios/wet_on.ini", HIL_TRANSPORT_SERIAL, tty, 4000000L, 1);
+    }
+}
+
+static void serial_line_identical(void **state)
+{
+    (void)state;
+    glob_t g;
+    assert_int_equal(glob("scenarios/*_on.ini", 0, NULL, &g), 0);
+    assert_true(g.gl_pathc >= SERIAL_SHARES);
+    globfree(&g);
+    pid_t kids[SERIAL_SHARES];
+    (void)fflush(NULL);
+    for (int k = 0; k < SERIAL_SHARES; k++) {
+        kids[k] = fork();
+        assert_true(kids[k] >= 0);
+        if (kids[k] == 0) {
+            char arg[16];
+            (void)snprintf(arg, sizeof arg, "%d", k);
+            /* its report on stdout, not over the parent's JUnit file */
+            (void)setenv("CMOCKA_MESSAGE_OUTPUT", "stdout", 1);
+            (void)unsetenv("CMOCKA_XML_FILE");
+            (void)execl("/proc/self/exe", "test_hil_lockstep", "--serial-share", arg, g_dir,
+                        (char *)NULL);
+            _exit(127);
+        }
+    }
+    int failed = 0;
+    for (int k = 0; k < SERIAL_SHARES; k++) {
+        int st = 0;
+        assert_int_equal(waitpid(kids[k], &st, 0), kids[k]);
+        failed += !(WIFEXITED(st) && WEXITSTATUS(st) == 0);
+    }
+    assert_int_equal(failed, 0);
 }
 
 /* A unit with other parameters is refused at HELLO with a clear message. */
@@ -193,7 +291,7 @@ static void other_parameter_set_refused(void **state)
     set_address(&x, sock);
     static hil_client_t c;
     sim_unit_ops_t ops;
-    assert_int_equal(hil_client_open(&c, &x, &ops, err, sizeof err), 0);
+    assert_int_equal(hil_client_open(&c, &x, f.sc.sim.control_period_s, &ops, err, sizeof err), 0);
     static sim_summary_t s;
     int rc = sim_run_with_unit(&f.sc, &ops, NULL, NULL, &s, err, sizeof err);
     hil_client_close(&c);
@@ -215,7 +313,7 @@ static void no_unit_times_out(void **state)
     static hil_client_t c;
     sim_unit_ops_t ops;
     char err[256];
-    assert_int_equal(hil_client_open(&c, &x, &ops, err, sizeof err), -1);
+    assert_int_equal(hil_client_open(&c, &x, 0.002, &ops, err, sizeof err), -1);
     assert_non_null(strstr(err, "no unit listening"));
 }
 
@@ -233,11 +331,18 @@ static int teardown(void **state)
     return 0;
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
+    if (argc == 4 && strcmp(argv[1], "--serial-share") == 0) {
+        g_share = atoi(argv[2]);
+        (void)snprintf(g_dir, sizeof g_dir, "%s", argv[3]); /* the parent's scratch dir */
+        const struct CMUnitTest share[] = {cmocka_unit_test(serial_share)};
+        return cmocka_run_group_tests_name("hil_lockstep_serial_share", share, NULL, NULL);
+    }
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(unix_socket_identical),
         cmocka_unit_test(tcp_loopback_identical),
+        cmocka_unit_test(serial_line_identical),
         cmocka_unit_test(other_parameter_set_refused),
         cmocka_unit_test(no_unit_times_out),
     };

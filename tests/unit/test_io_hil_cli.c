@@ -32,8 +32,17 @@ static void unit_usage_errors(void **state)
     (void)state;
     const char *none[] = {"unit", NULL};
     test_expect_cli(none, 2, "missing --listen");
-    const char *bad[] = {"unit", "--listen", "serial:/dev/ttyS0", NULL};
-    test_expect_cli(bad, 2, "expected unix:PATH or tcp:HOST:PORT");
+    const char *bad[] = {"unit", "--listen", "udp:127.0.0.1:5017", NULL};
+    test_expect_cli(bad, 2, "expected unix:PATH, tcp:HOST:PORT or serial:DEVICE");
+    const char *baud[] = {"unit", "--listen", "serial:/tmp/x.tty", "--baud", "100000", NULL};
+    test_expect_cli(baud, 2, "--baud");
+    /* a serial path that is neither a device nor a link: refused, exit 3 */
+    char plain[TEST_PATH_MAX + 32];
+    assert_int_equal(test_write_file(test_scratch_dir, "plain.txt", "x", plain, sizeof plain), 0);
+    char listen[TEST_PATH_MAX + 48];
+    (void)snprintf(listen, sizeof listen, "serial:%s", plain);
+    const char *file[] = {"unit", "--listen", listen, NULL};
+    test_expect_cli(file, 3, "neither a character device");
     const char *sessions[] = {"unit", "--listen", "unix:/tmp/x.sock", "--sessions", "0", NULL};
     test_expect_cli(sessions, 2, "--sessions");
 }

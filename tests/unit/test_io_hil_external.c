@@ -51,6 +51,28 @@ static void external_loads_as_on(void **state)
     assert_int_equal(f.external.transport, HIL_TRANSPORT_TCP);
     assert_string_equal(f.external.address, "127.0.0.1:5017");
     assert_int_equal(f.external.timeout_us, 250000);
+    assert_int_equal(f.external.mode, HIL_MODE_LOCKSTEP);
+    assert_int_equal(f.external.baud, 115200);
+}
+
+static void serial_and_realtime_keys(void **state)
+{
+    (void)state;
+    static scenario_file_t f;
+    char err[512];
+    int rc = load("[scenario]\nabs_unit = external\n[external]\ntransport = serial\n"
+                  "address = /dev/ttyUSB0\nbaud = 921600\nmode = realtime\npace = 2.5\n"
+                  "lost_after = 4\n",
+                  &f, err, sizeof err);
+    if (rc != 0) {
+        fail_msg("%s", err);
+    }
+    assert_int_equal(f.external.transport, HIL_TRANSPORT_SERIAL);
+    assert_string_equal(f.external.address, "/dev/ttyUSB0");
+    assert_int_equal(f.external.baud, 921600);
+    assert_int_equal(f.external.mode, HIL_MODE_REALTIME);
+    assert_true(f.external.pace == 2.5);
+    assert_int_equal(f.external.lost_after, 4);
 }
 
 static void plain_on_is_not_external(void **state)
@@ -67,16 +89,26 @@ static void wrong_combinations_and_values(void **state)
     (void)state;
     refused("[scenario]\nabs_unit = external\n", "address");
     refused("[scenario]\nabs_unit = on\n[external]\naddress = /tmp/u.sock\n", "abs_unit");
-    refused("[scenario]\nabs_unit = external\n[external]\naddress = /tmp/u\ntransport = serial\n",
+    refused("[scenario]\nabs_unit = external\n[external]\naddress = /tmp/u\ntransport = udp\n",
             "transport");
-    refused("[scenario]\nabs_unit = external\n[external]\naddress = /tmp/u\nmode = realtime\n",
+    refused("[scenario]\nabs_unit = external\n[external]\naddress = /tmp/u\nmode = fast\n",
             "mode");
+    refused("[scenario]\nabs_unit = external\n[external]\naddress = /tmp/u\npace = 0\n",
+            "pace");
+    refused("[scenario]\nabs_unit = external\n[external]\naddress = /tmp/u\npace = 101\n",
+            "pace");
+    refused("[scenario]\nabs_unit = external\n[external]\naddress = /tmp/u\nlost_after = 0\n",
+            "lost_after");
+    refused("[scenario]\nabs_unit = external\n[external]\naddress = /tmp/u\nlost_after = 2.5\n",
+            "lost_after");
+    refused("[scenario]\nabs_unit = external\n[external]\naddress = /tmp/u\nbaud = 100000\n",
+            "baud");
     refused("[scenario]\nabs_unit = external\n[external]\naddress = /tmp/u\ntimeout_us = 5\n",
             "timeout_us");
     refused("[scenario]\nabs_unit = external\n[external]\naddress = /tmp/u\ntimeout_us = 1e99\n",
             "timeout_us");
-    refused("[scenario]\nabs_unit = external\n[external]\naddress = /tmp/u\nbaud = 9600\n",
-            "baud");
+    refused("[scenario]\nabs_unit = external\n[external]\naddress = /tmp/u\nspeed = 9600\n",
+            "speed");
 }
 
 static int setup(void **state)
@@ -98,6 +130,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(external_loads_as_on),
         cmocka_unit_test(plain_on_is_not_external),
+        cmocka_unit_test(serial_and_realtime_keys),
         cmocka_unit_test(wrong_combinations_and_values),
     };
     return cmocka_run_group_tests_name("io_hil_external", tests, setup, teardown);

@@ -30,10 +30,14 @@
 #include <cmocka.h>
 
 #include "hil_client.h"
+#include "hil_fake.h"
 #include "hil_params_id.h"
 #include "hil_server.h"
 #include "hil_transport.h"
 #include "scenario.h"
+
+/* A connected socket as a transport link, for one call. */
+#define SOCK(d) (&(hil_link_t){.fd = (d)})
 
 enum misbehaviour { GARBAGE, WRONG_SEQ, OVERSIZE, CLOSE, STALL, ERROR_REPLY, WRONG_TYPE };
 
@@ -51,40 +55,34 @@ static void fake_unit(int fd, enum misbehaviour how, uint32_t params_id)
 {
     hil_msg_t req, rep;
     for (uint32_t n = 0;; n++) {
-        if (hil_recv(fd, &req, 5000000) != HIL_OK) {
+        if (hil_recv(SOCK(fd), &req, 5000000) != HIL_OK) {
             _exit(0);
         }
-        memset(&rep, 0, sizeof rep);
-        rep.seq = req.seq;
-        rep.period = req.period;
-        if (req.type == HIL_MSG_HELLO) {
-            rep.type = HIL_MSG_CONFIG;
-            rep.config.param_count = hil_param_count();
-            rep.config.params_id = params_id;
-            (void)hil_send(fd, &rep, 1000000);
+        if (hil_fake_reply(&req, params_id, &rep)) {
+            (void)hil_send(SOCK(fd), &rep, 1000000);
             continue;
         }
         rep.type = HIL_MSG_OUTPUT;
         rep.out.situation = 1;
         if (n <= GOOD_FRAMES) {
-            (void)hil_send(fd, &rep, 1000000);
+            (void)hil_send(SOCK(fd), &rep, 1000000);
             continue;
         }
         uint8_t junk[40];
         switch (how) {
         case GARBAGE:
             memset(junk, 0xAA, sizeof junk);
-            (void)hil_write_all(fd, junk, sizeof junk, 1000000);
+            (void)hil_write_all(SOCK(fd), junk, sizeof junk, 1000000);
             break;
         case WRONG_SEQ:
             rep.seq++;
-            (void)hil_send(fd, &rep, 1000000);
+            (void)hil_send(SOCK(fd), &rep, 1000000);
             break;
         case OVERSIZE: {
             size_t k = hil_encode(&rep, junk, sizeof junk);
             junk[4] = 0x00;
             junk[5] = 0x40; /* 16 KiB announced */
-            (void)hil_write_all(fd, junk, k, 1000000);
+            (void)hil_write_all(SOCK(fd), junk, k, 1000000);
             break;
         }
         case CLOSE:
@@ -97,11 +95,11 @@ static void fake_unit(int fd, enum misbehaviour how, uint32_t params_id)
         case ERROR_REPLY:
             rep.type = HIL_MSG_ERROR;
             rep.error_code = HIL_ERR_CRC;
-            (void)hil_send(fd, &rep, 1000000);
+            (void)hil_send(SOCK(fd), &rep, 1000000);
             break;
         case WRONG_TYPE:
             rep.type = HIL_MSG_CONFIG;
-            (void)hil_send(fd, &rep, 1000000);
+            (void)hil_send(SOCK(fd), &rep, 1000000);
             break;
         }
         (void)close(fd);
@@ -125,7 +123,7 @@ static void run_against(enum misbehaviour how, const char *want)
     static hil_client_t c;
     sim_unit_ops_t ops;
     /* 1 s per reply: a loaded machine must not turn a slow child into a timeout */
-    hil_client_attach(&c, sv[0], 1000000, &ops);
+    hil_client_attach(&c, hil_link_socket(sv[0]), 1000000, &ops);
     static sim_summary_t s;
     char err[512];
     double t0 = now_s();
@@ -202,7 +200,7 @@ static int start_session(void)
     if (g_server == 0) {
         (void)close(sv[0]);
         hil_session_result_t r;
-        hil_serve_session(sv[1], &sc.abs, 200000, &r);
+        hil_serve_session(SOCK(sv[1]), &sc.abs, 200000, &r);
         exit(r.end); /* exit, not _exit: the coverage build records the server's lines */
     }
     (void)close(sv[1]);
@@ -213,7 +211,7 @@ static int start_session(void)
 static void expect_end(int fd, int end)
 {
     hil_msg_t m;
-    assert_int_equal(hil_recv(fd, &m, 2000000), HIL_ERR_CLOSED);
+    assert_int_equal(hil_recv(SOCK(fd), &m, 2000000), HIL_ERR_CLOSED);
     (void)close(fd);
     int st = 0;
     assert_int_equal(waitpid(g_server, &st, 0), g_server);
@@ -224,7 +222,7 @@ static void expect_end(int fd, int end)
 static void expect_error_reply(int fd, int code)
 {
     hil_msg_t m;
-    assert_int_equal(hil_recv(fd, &m, 2000000), HIL_OK);
+    assert_int_equal(hil_recv(SOCK(fd), &m, 2000000), HIL_OK);
     assert_int_equal(m.type, HIL_MSG_ERROR);
     assert_int_equal(m.error_code, code);
 }
@@ -242,7 +240,7 @@ static void send_msg(int fd, uint8_t type, uint32_t seq)
     m.frame.pedal_b_adc = 500;
     m.frame.weight_on_wheels = 1;
     m.frame.abs_switch = 1;
-    assert_int_equal(hil_send(fd, &m, 1000000), HIL_OK);
+    assert_int_equal(hil_send(SOCK(fd), &m, 1000000), HIL_OK);
 }
 
 static void server_well_behaved_session(void **state)
@@ -251,15 +249,15 @@ static void server_well_behaved_session(void **state)
     int fd = start_session();
     hil_msg_t m;
     send_msg(fd, HIL_MSG_HELLO, 0);
-    assert_int_equal(hil_recv(fd, &m, 2000000), HIL_OK);
+    assert_int_equal(hil_recv(SOCK(fd), &m, 2000000), HIL_OK);
     assert_int_equal(m.type, HIL_MSG_CONFIG);
     assert_int_equal(m.config.init_rc, 0);
     send_msg(fd, HIL_MSG_FRAME, 1);
-    assert_int_equal(hil_recv(fd, &m, 2000000), HIL_OK);
+    assert_int_equal(hil_recv(SOCK(fd), &m, 2000000), HIL_OK);
     assert_int_equal(m.type, HIL_MSG_OUTPUT);
     assert_int_equal(m.seq, 1);
     send_msg(fd, HIL_MSG_RESET, 2);
-    assert_int_equal(hil_recv(fd, &m, 2000000), HIL_OK);
+    assert_int_equal(hil_recv(SOCK(fd), &m, 2000000), HIL_OK);
     assert_int_equal(m.type, HIL_MSG_CONFIG);
     send_msg(fd, HIL_MSG_BYE, 3);
     expect_end(fd, HIL_OK);
@@ -271,7 +269,7 @@ static void server_garbage(void **state)
     int fd = start_session();
     uint8_t junk[20];
     memset(junk, 0xAA, sizeof junk);
-    assert_int_equal(hil_write_all(fd, junk, sizeof junk, 1000000), HIL_OK);
+    assert_int_equal(hil_write_all(SOCK(fd), junk, sizeof junk, 1000000), HIL_OK);
     expect_error_reply(fd, HIL_ERR_MAGIC);
     expect_end(fd, HIL_ERR_MAGIC);
 }
@@ -281,7 +279,7 @@ static void server_oversized_header(void **state)
     (void)state;
     int fd = start_session();
     const uint8_t hdr[HIL_HEADER_SIZE] = {'S', 'K', HIL_VERSION, HIL_MSG_FRAME, 0xFF, 0xFF};
-    assert_int_equal(hil_write_all(fd, hdr, sizeof hdr, 1000000), HIL_OK);
+    assert_int_equal(hil_write_all(SOCK(fd), hdr, sizeof hdr, 1000000), HIL_OK);
     expect_error_reply(fd, HIL_ERR_OVERSIZE);
     expect_end(fd, HIL_ERR_OVERSIZE);
 }
@@ -301,7 +299,7 @@ static void server_wrong_sequence(void **state)
     int fd = start_session();
     hil_msg_t m;
     send_msg(fd, HIL_MSG_HELLO, 0);
-    assert_int_equal(hil_recv(fd, &m, 2000000), HIL_OK);
+    assert_int_equal(hil_recv(SOCK(fd), &m, 2000000), HIL_OK);
     send_msg(fd, HIL_MSG_FRAME, 7);
     expect_error_reply(fd, HIL_ERR_SEQUENCE);
     expect_end(fd, HIL_ERR_SEQUENCE);

@@ -20,6 +20,9 @@
 #include "hil_transport.h"
 #include "test_files.h"
 
+/* A connected socket as a transport link, for one call. */
+#define SOCK(d) (&(hil_link_t){.fd = (d)})
+
 static void endpoints(void **state)
 {
     (void)state;
@@ -56,8 +59,8 @@ static void bad_listen_addresses(void **state)
     assert_int_equal(hil_listen(HIL_TRANSPORT_UNIX, "", err, sizeof err), -1);
     assert_int_equal(hil_listen(HIL_TRANSPORT_UNIX, "/no/such/dir/u.sock", err, sizeof err), -1);
     assert_non_null(strstr(err, "listen on"));
-    int fd = -1;
-    assert_int_equal(hil_connect(HIL_TRANSPORT_TCP, "nohost", 10000, &fd, err, sizeof err),
+    hil_link_t fd;
+    assert_int_equal(hil_connect(HIL_TRANSPORT_TCP, "nohost", 0, 10000, &fd, err, sizeof err),
                      HIL_ERR_IO);
     assert_non_null(strstr(err, "does not parse"));
 }
@@ -69,21 +72,21 @@ static void accept_and_connect_time_out(void **state)
     (void)snprintf(sock, sizeof sock, "%s/t.sock", test_scratch_dir);
     int lfd = hil_listen(HIL_TRANSPORT_UNIX, sock, err, sizeof err);
     assert_true(lfd >= 0);
-    int fd = -1;
+    hil_link_t fd, c;
     assert_int_equal(hil_accept(lfd, 10000, &fd), HIL_ERR_TIMEOUT);
-    int c = -1;
-    assert_int_equal(hil_connect(HIL_TRANSPORT_UNIX, sock, 100000, &c, err, sizeof err), HIL_OK);
+    assert_int_equal(hil_connect(HIL_TRANSPORT_UNIX, sock, 0, 100000, &c, err, sizeof err),
+                     HIL_OK);
     assert_int_equal(hil_accept(lfd, 100000, &fd), HIL_OK);
-    (void)close(c);
-    (void)close(fd);
+    hil_link_close(&c);
+    hil_link_close(&fd);
     (void)close(lfd);
     (void)unlink(sock);
     /* nobody listening any more: retried until the timeout */
-    assert_int_equal(hil_connect(HIL_TRANSPORT_UNIX, sock, 30000, &c, err, sizeof err),
+    assert_int_equal(hil_connect(HIL_TRANSPORT_UNIX, sock, 0, 30000, &c, err, sizeof err),
                      HIL_ERR_TIMEOUT);
     assert_non_null(strstr(err, "no unit listening"));
     /* TCP: a loopback port with no listener is refused, retried, then given up */
-    assert_int_equal(hil_connect(HIL_TRANSPORT_TCP, "localhost:1", 30000, &c, err, sizeof err),
+    assert_int_equal(hil_connect(HIL_TRANSPORT_TCP, "localhost:1", 0, 30000, &c, err, sizeof err),
                      HIL_ERR_TIMEOUT);
 }
 
@@ -94,18 +97,19 @@ static void tcp_listen_accept(void **state)
     (void)snprintf(addr, sizeof addr, "127.0.0.1:%d", 40000 + (int)(getpid() % 20000));
     int lfd = hil_listen(HIL_TRANSPORT_TCP, addr, err, sizeof err);
     assert_true(lfd >= 0);
-    int c = -1, s = -1;
-    assert_int_equal(hil_connect(HIL_TRANSPORT_TCP, addr, 1000000, &c, err, sizeof err), HIL_OK);
+    hil_link_t c, s;
+    assert_int_equal(hil_connect(HIL_TRANSPORT_TCP, addr, 0, 1000000, &c, err, sizeof err),
+                     HIL_OK);
     assert_int_equal(hil_accept(lfd, 1000000, &s), HIL_OK);
     hil_msg_t m, r;
     memset(&m, 0, sizeof m);
     m.type = HIL_MSG_BYE;
     m.seq = 9;
-    assert_int_equal(hil_send(c, &m, 1000000), HIL_OK);
-    assert_int_equal(hil_recv(s, &r, 1000000), HIL_OK);
+    assert_int_equal(hil_send(&c, &m, 1000000), HIL_OK);
+    assert_int_equal(hil_recv(&s, &r, 1000000), HIL_OK);
     assert_int_equal(r.seq, 9);
-    (void)close(c);
-    (void)close(s);
+    hil_link_close(&c);
+    hil_link_close(&s);
     (void)close(lfd);
 }
 
@@ -120,23 +124,23 @@ static void cut_short_stalled_and_vanished(void **state)
     uint8_t b[HIL_MAX_FRAME];
     size_t n = hil_encode(&m, b, sizeof b);
     /* half a frame, then nothing: the whole-frame deadline passes */
-    assert_int_equal(hil_write_all(sv[0], b, n / 2, 100000), HIL_OK);
-    assert_int_equal(hil_recv(sv[1], &m, 50000), HIL_ERR_TIMEOUT);
+    assert_int_equal(hil_write_all(SOCK(sv[0]), b, n / 2, 100000), HIL_OK);
+    assert_int_equal(hil_recv(SOCK(sv[1]), &m, 50000), HIL_ERR_TIMEOUT);
     /* the rest never comes: the peer closes */
     (void)close(sv[0]);
-    assert_int_equal(hil_recv(sv[1], &m, 100000), HIL_ERR_CLOSED);
+    assert_int_equal(hil_recv(SOCK(sv[1]), &m, 100000), HIL_ERR_CLOSED);
     /* a frame of no known type is not sent; writing to a vanished peer */
     m.type = 0;
-    assert_int_equal(hil_send(sv[1], &m, 100000), HIL_ERR_TYPE);
+    assert_int_equal(hil_send(SOCK(sv[1]), &m, 100000), HIL_ERR_TYPE);
     m.type = HIL_MSG_BYE;
-    int rc = hil_send(sv[1], &m, 100000);
+    int rc = hil_send(SOCK(sv[1]), &m, 100000);
     assert_true(rc == HIL_ERR_CLOSED);
     (void)close(sv[1]);
     /* header alone, closed: short read of a header */
     assert_int_equal(socketpair(AF_UNIX, SOCK_STREAM, 0, sv), 0);
-    assert_int_equal(hil_write_all(sv[0], b, 5, 100000), HIL_OK);
+    assert_int_equal(hil_write_all(SOCK(sv[0]), b, 5, 100000), HIL_OK);
     (void)close(sv[0]);
-    assert_int_equal(hil_recv(sv[1], &m, 100000), HIL_ERR_CLOSED);
+    assert_int_equal(hil_recv(SOCK(sv[1]), &m, 100000), HIL_ERR_CLOSED);
     (void)close(sv[1]);
 }
 
