@@ -1,15 +1,21 @@
 #!/bin/sh
 # Idempotent dependency bootstrap: every make target that needs a tool calls
 # this first. Package list and pinned versions live in tools/versions.env.
+# `bootstrap.sh pil`: the cross toolchain and qemu of make pil instead (not
+# needed by make check, so not installed with the rest).
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 . "$here/versions.env"
-stamp="${BOOTSTRAP_STAMP:-/var/tmp/skidproof-bootstrap.$(echo "$DEBIAN_PACKAGES" | cksum | cut -d' ' -f1)}"
+packages=$DEBIAN_PACKAGES
+if [ "${1:-}" = pil ]; then
+  packages=$PIL_PACKAGES
+fi
+stamp="${BOOTSTRAP_STAMP:-/var/tmp/skidproof-bootstrap.$(echo "$packages" | cksum | cut -d' ' -f1)}"
 if [ -f "$stamp" ]; then
   exit 0
 fi
 missing=""
-for p in $DEBIAN_PACKAGES; do
+for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing="$missing $p"
 done
 if [ -n "$missing" ]; then

@@ -44,6 +44,10 @@ RECORDS = {
     "eacsl": ("eacsl", ["summary.json", "summary.md"], "reports/eacsl", ["src", "proofs/plant/eacsl"]),
     "mutants": ("mutants", ["mutants.json"], "reports/mutants",
                 ["src/controller", "spec/*.h", "tools/mutants/mutants.tsv"]),
+    # make pil: the firmware's sources, the host side it is compared with
+    # (the simulator, the client) and the scenarios it runs
+    "pil": ("pil", ["pil.json", "pil.txt"], "reports/pil",
+            ["src", "tools/pil", "mk/pil.mk", "scenarios"]),
 }
 
 

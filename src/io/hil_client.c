@@ -267,6 +267,8 @@ void hil_client_close(hil_client_t *c)
     memset(&bye, 0, sizeof bye);
     bye.type = HIL_MSG_BYE;
     bye.seq = c->seq++;
-    (void)hil_send(&c->link, &bye, c->timeout_us); /* the unit may be gone already */
+    if (hil_send(&c->link, &bye, c->timeout_us) == HIL_OK) { /* the unit may be gone already */
+        hil_link_drain(&c->link, 1000000);
+    }
     hil_link_close(&c->link);
 }

@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <sys/un.h>
 #include <time.h>
@@ -34,6 +35,19 @@ hil_link_t hil_link_socket(int fd)
     memset(&l, 0, sizeof l);
     l.fd = fd;
     return l;
+}
+
+void hil_link_drain(const hil_link_t *l, int64_t timeout_us)
+{
+    if (l->fd < 0 || l->tty) {
+        return; /* a pty keeps what was written while the unit holds its end */
+    }
+    const int64_t deadline = now_us() + timeout_us;
+    int queued = 0;
+    while (ioctl(l->fd, TIOCOUTQ, &queued) == 0 && queued > 0 && now_us() < deadline) {
+        struct timespec pause = {0, 1000000L}; /* 1 ms */
+        (void)nanosleep(&pause, NULL);
+    }
 }
 
 void hil_link_close(hil_link_t *l)

@@ -43,6 +43,13 @@ typedef struct hil_link {
 /* A connected stream socket (or one end of a socketpair). */
 hil_link_t hil_link_socket(int fd);
 
+/* Waits, at most timeout_us, until the peer has read what was written to
+ * a Unix socket (TIOCOUTQ: bytes the receiver has not consumed). A peer
+ * that hangs up at the first sign of a closed connection, as qemu's
+ * socket character device does, would otherwise lose the tail of the last
+ * frame. TCP and serial lines return at once. */
+void hil_link_drain(const hil_link_t *l, int64_t timeout_us);
+
 /* Closes the descriptor (if open) and marks the link closed. */
 void hil_link_close(hil_link_t *l);
 

@@ -115,6 +115,8 @@ class Evidence:
         fuzz_live = lv / "fuzz/last_campaign.json"
         self.fuzz = results.json_file(fuzz_live if fuzz_live.exists() else r / "reports/fuzz/last_campaign.json")
         self.eva = results.json_file(lv / "proofs/eva.json")
+        pil_live = lv / "pil/pil.json"
+        self.pil = results.json_file(pil_live if pil_live.exists() else r / "reports/pil/pil.json")
         self.rows = results.campaign_rows(self.campaign / "campaign.csv")
 
     # ---- traceability ----------------------------------------------------
@@ -334,6 +336,32 @@ class Evidence:
             parts.append("\nRecord generated %s with %s." % (self.fuzz.get("generated"), self.fuzz.get("clang", "")))
         return "\n".join(parts)
 
+    def section_pil(self):
+        parts = ["## 6a. Processor in the loop\n"]
+        p = self.pil
+        if not p:
+            parts.append("No processor-in-the-loop record (`make pil`, `reports/pil/pil.json`).")
+            self.open_items.append(("pil", "no processor-in-the-loop record"))
+            return "\n".join(parts)
+        if p.get("identical") != p.get("scenarios"):
+            self.open_items.append(("pil", "%s of %s scenarios differ from the host build" % (
+                p.get("scenarios", 0) - p.get("identical", 0), p.get("scenarios"))))
+        size, stack, step, budget = p["size_bytes"], p["stack_bytes"], p["abs_exec_step"], p["budget"]
+        parts.append("The controller cross-built for %s, in lock-step against every abs=on "
+                     "scenario of the default campaign (docs/pil.md).\n" % p["target"])
+        parts.append(md_table(["figure", "value"], [
+            ("scenarios with trace.csv byte-identical to the host build", "%s/%s" % (p["identical"], p["scenarios"])),
+            ("code size text / data / bss (bytes)", "%s / %s / %s" % (size["text"], size["data"], size["bss"])),
+            ("stack: call-graph worst case / bound / measured high-water (bytes)",
+             "%s / %s / %s" % (stack["static_worst"], stack["bound"], stack["measured_high_water"])),
+            ("abs_exec_step instructions min / mean / max", "%s / %s / %s over %s calls" % (
+                step["instructions_min"], step["instructions_mean"], step["instructions_max"], step["calls"])),
+            ("worst step against %g ms at %g MIPS" % (budget["period_s"] * 1e3, budget["dsp_mips"]),
+             "%.1f %% of %s instructions" % (100 * budget["max_share_of_period"],
+                                            budget["dsp_instructions_per_period"])),
+        ]))
+        return "\n".join(parts)
+
     def section_braking(self):
         parts = ["## 7. Closed-loop braking results\n"]
         if not self.rows:
@@ -456,6 +484,7 @@ class Evidence:
             self.section_proofs(), "",
             self.section_tests(), "",
             self.section_fuzz(), "",
+            self.section_pil(), "",
             self.section_braking(), "",
             self.section_faults(), "",
             self.section_records(), "",
