@@ -289,9 +289,12 @@ static int line_time(hil_link_t *l, size_t n, int64_t deadline_us)
     return HIL_OK;
 }
 
+/* Never blocks (a tty is opened O_NONBLOCK): the caller polls only when
+ * the buffer is full, not before every frame (a system call less per
+ * frame, in a loop of two frames per control period). */
 static ssize_t put(const hil_link_t *l, const uint8_t *b, size_t n)
 {
-    return l->tty ? write(l->fd, b, n) : send(l->fd, b, n, MSG_NOSIGNAL);
+    return l->tty ? write(l->fd, b, n) : send(l->fd, b, n, MSG_NOSIGNAL | MSG_DONTWAIT);
 }
 
 int hil_write_all(hil_link_t *l, const uint8_t *b, size_t n, int64_t timeout_us)
@@ -303,13 +306,16 @@ int hil_write_all(hil_link_t *l, const uint8_t *b, size_t n, int64_t timeout_us)
     }
     size_t done = 0;
     while (done < n) {
-        int w = wait_fd(l->fd, POLLOUT, deadline);
-        if (w <= 0) {
-            return w == 0 ? HIL_ERR_TIMEOUT : HIL_ERR_IO;
-        }
         ssize_t k = put(l, b + done, n - done);
         if (k < 0) {
-            if (errno == EINTR || errno == EAGAIN) {
+            if (errno == EINTR) {
+                continue;
+            }
+            if (errno == EAGAIN || errno == EWOULDBLOCK) {
+                int w = wait_fd(l->fd, POLLOUT, deadline);
+                if (w <= 0) {
+                    return w == 0 ? HIL_ERR_TIMEOUT : HIL_ERR_IO;
+                }
                 continue;
             }
             /* a tty whose other end is gone answers EIO */
@@ -340,18 +346,32 @@ int hil_send(hil_link_t *l, const hil_msg_t *m, int64_t timeout_us)
 static int fill_to(hil_link_t *l, size_t n, int64_t deadline_us)
 {
     while (l->rx_have < n) {
-        int w = wait_fd(l->fd, POLLIN, deadline_us);
-        if (w <= 0) {
-            return w == 0 ? HIL_ERR_TIMEOUT : HIL_ERR_IO;
-        }
         uint8_t *b = l->rx + l->rx_have;
         size_t want = n - l->rx_have;
-        ssize_t k = l->tty ? read(l->fd, b, want) : recv(l->fd, b, want, 0);
+        /* A frame's first bytes are waited for; the rest comes with them,
+         * so a socket tries to read it first and waits only if it is not
+         * there (a system call less per frame). A raw tty reads 0 both for
+         * "nothing yet" and for a hang-up, so it is read only once a poll
+         * said there is something. */
+        if (l->tty || l->rx_have == 0) {
+            int w = wait_fd(l->fd, POLLIN, deadline_us);
+            if (w <= 0) {
+                return w == 0 ? HIL_ERR_TIMEOUT : HIL_ERR_IO;
+            }
+        }
+        ssize_t k = l->tty ? read(l->fd, b, want) : recv(l->fd, b, want, MSG_DONTWAIT);
         if (k == 0) {
             return HIL_ERR_CLOSED; /* a socket's end of stream, a tty's hang-up */
         }
         if (k < 0) {
-            if (errno == EINTR || errno == EAGAIN) {
+            if (errno == EINTR) {
+                continue;
+            }
+            if (errno == EAGAIN || errno == EWOULDBLOCK) {
+                int w = wait_fd(l->fd, POLLIN, deadline_us);
+                if (w <= 0) {
+                    return w == 0 ? HIL_ERR_TIMEOUT : HIL_ERR_IO;
+                }
                 continue;
             }
             return errno == ECONNRESET || (l->tty && errno == EIO) ? HIL_ERR_CLOSED : HIL_ERR_IO;
