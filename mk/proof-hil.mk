@@ -12,7 +12,9 @@ PROOF_hil_FLAGS  := -cpp-extra-args="-Isrc/io -Isrc/controller"
 PROOF_hil_COMMON  = $(WP_COMMON)
 # a cache key is one prover's task, whatever -wp-par: update may run two
 PROOF_hil_update_SCHED  := -wp-prover cvc4,z3,cvc5 -wp-par 2
-PROOF_hil_offline_SCHED := -wp-prover cvc4,z3,cvc5 -wp-par 1
+# the replay without cvc5, as the controller's (mk/proof.mk): it proves no
+# goal of the decoder
+PROOF_hil_offline_SCHED := -wp-prover cvc4,z3 -wp-par 1
 PROOF_hil_PARTS  := all
 PROOF_hil_all_FLAGS :=
 PROOF_hil_GATE      := tools/proof_report_module

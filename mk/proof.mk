@@ -29,11 +29,17 @@ WP_COMMON     := -wp -wp-rte -warn-signed-overflow -warn-signed-downcast \
 #   in 0.1 s);
 # - replay: one lookup at a time, the prover that proved most goals first,
 #   so a goal costs one lookup (each builds and hashes a Why3 task) instead
-#   of one per racing prover.
+#   of one per racing prover;
+# - replay looks smoke tests up against cvc4 and z3 only: every prover in
+#   the list must have its failure cached, and cvc5 proves no goal of the
+#   controller, so its lookups only re-read the update run's cvc5 failures
+#   on the 740 smoke tests (9 % of the replay's CPU). make proof still runs
+#   cvc5 on every goal and smoke test; a goal whose only proof were cvc5's
+#   would fail the replay, so the shorter list cannot hide a needed prover.
 WP_PROVERS    ?= z3,cvc4,cvc5
 WP_PAR        ?= 2
 PROOF_controller_update_SCHED  := -wp-prover $(WP_PROVERS) -wp-par $(WP_PAR)
-PROOF_controller_offline_SCHED := -wp-prover cvc4,z3,cvc5 -wp-par 1
+PROOF_controller_offline_SCHED := -wp-prover cvc4,z3 -wp-par 1
 
 PROOF_MODULES += controller
 # Every function of the unit is in the gate: the laws (abs_law.c), init
