@@ -32,7 +32,9 @@ for t in unix tcp serial; do
         serial) listen="serial:$work/unit.tty"; addr="$work/unit.tty"; extra="baud = 921600" ;;
     esac
     sed "s/^max_time_s = .*/max_time_s = $secs/" tests/bench/hil_60s.ini > "$work/$t.ini"
-    printf '\n[external]\ntransport = %s\naddress = %s\nmode = realtime\n%s\n' \
+    # lost_after at its maximum: the bench measures the whole minute, a
+    # run of missed deadlines shows in the counts instead of ending it
+    printf '\n[external]\ntransport = %s\naddress = %s\nmode = realtime\nlost_after = 1000\n%s\n' \
         "$t" "$addr" "$extra" >> "$work/$t.ini"
     if [ "$t" = serial ]; then
         "$bin" unit --listen "$listen" --baud 921600 --sessions 1 2> "$work/unit-$t.log" &
@@ -44,7 +46,7 @@ for t in unix tcp serial; do
     wait "$unit_pid" || true
     unit_pid=
     jq -r --arg t "$t" '.external as $x |
-        "\($t): periods \($x.periods), missed_deadlines \($x.missed_deadlines), bench_overruns \($x.bench_overruns), unit_lost \($x.unit_lost)",
+        "\($t): periods \($x.periods), missed_deadlines \($x.missed_deadlines), max_consecutive_misses \($x.max_consecutive_misses), bench_overruns \($x.bench_overruns), unit_lost \($x.unit_lost)",
         "\($t): jitter_us p50 \($x.jitter_us.p50) p99 \($x.jitter_us.p99) max \($x.jitter_us.max)",
         "\($t): response_us p50 \($x.response_us.p50) p99 \($x.response_us.p99) max \($x.response_us.max)",
         "\($t) jitter_p99_us: \($x.jitter_us.p99)",
