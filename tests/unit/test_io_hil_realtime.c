@@ -35,6 +35,7 @@
 #include "hil_client.h"
 #include "hil_fake.h"
 #include "hil_params_id.h"
+#include "hil_server.h"
 #include "hil_stats.h"
 #include "hil_transport.h"
 #include "scenario_ini.h"
@@ -295,12 +296,63 @@ static void client_misses_drops_and_loses(void **state)
     free(buf);
 }
 
+/* The whole path: hil_client_open in real time against the unit server
+ * (a child process, `skidproof unit`'s function) on a Unix socket, at
+ * pace 8 (0.25 ms a period): the run completes with a record of every
+ * period. Whether a deadline is missed depends on the machine: not
+ * asserted here. */
+static void realtime_run_against_the_unit(void **state)
+{
+    (void)state;
+    static scenario_file_t f;
+    scenario_file_default(&f);
+    f.sc.sim.max_time_s = 1.0;
+    char sock[64];
+    (void)snprintf(sock, sizeof sock, "/tmp/skidproof-rt-%d.sock", (int)getpid());
+    (void)fflush(NULL);
+    pid_t pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) {
+        static hil_server_opts_t o;
+        char e[256];
+        o.kind = HIL_TRANSPORT_UNIX;
+        o.address = sock;
+        o.params = f.sc.abs;
+        o.idle_timeout_us = 5000000;
+        o.sessions = 1;
+        exit(hil_serve(&o, NULL, e, sizeof e) == 0 ? 0 : 3);
+    }
+    f.external.enabled = 1;
+    f.external.mode = HIL_MODE_REALTIME;
+    f.external.pace = 8.0;
+    (void)snprintf(f.external.address, sizeof f.external.address, "%s", sock);
+    static hil_client_t c;
+    sim_unit_ops_t ops;
+    char err[256];
+    assert_int_equal(hil_client_open(&c, &f.external, f.sc.sim.control_period_s, &ops, err,
+                                     sizeof err), 0);
+    assert_int_equal(c.rt.on, 1);
+    assert_int_equal(c.rt.period_ns, 250000);
+    static sim_summary_t s;
+    int rc = sim_run_with_unit(&f.sc, &ops, NULL, NULL, &s, err, sizeof err);
+    hil_client_close(&c);
+    int st = 0;
+    assert_int_equal(waitpid(pid, &st, 0), pid);
+    if (rc != SIM_OK) {
+        fail_msg("%s", err);
+    }
+    assert_true(c.rt.periods >= 490);
+    assert_int_equal(c.rt.jitter_us.n, (uint64_t)c.rt.periods);
+    assert_int_equal(s.unit_missed_periods, c.rt.missed);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(quantiles),
         cmocka_unit_test(sim_holds_then_safe_state),
         cmocka_unit_test(client_misses_drops_and_loses),
+        cmocka_unit_test(realtime_run_against_the_unit),
     };
     return cmocka_run_group_tests_name("io_hil_realtime", tests, NULL, NULL);
 }

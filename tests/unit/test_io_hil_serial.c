@@ -81,6 +81,13 @@ static void unit_links_a_pty_and_removes_it(void **state)
     assert_int_equal(t.c_cflag & (PARENB | CSTOPB), 0);
     assert_int_equal(t.c_lflag & (ECHO | ICANON | ISIG), 0);
     hil_link_close(&l);
+    /* a unit on a character device that is a tty (another unit's slave,
+     * as a real port would be): opened as it is, no link made */
+    static hil_serial_unit_t dev;
+    assert_int_equal(hil_serial_unit_open(u.slave, 115200, &dev, err, sizeof err), 0);
+    assert_int_equal(dev.slave_fd, -1);
+    assert_string_equal(dev.path, "");
+    hil_serial_unit_close(&dev);
     hil_serial_unit_close(&u);
     struct stat st;
     assert_int_equal(lstat(p, &st), -1);
@@ -104,6 +111,18 @@ static void refused_paths_and_rates(void **state)
     assert_non_null(strstr(err, "baud rate"));
     assert_int_equal(hil_serial_open(p, 100000, 10000, &l, err, sizeof err), HIL_ERR_IO);
     assert_non_null(strstr(err, "baud rate"));
+    /* a character device that is not a tty; an empty or too long path; a
+     * link that cannot be made */
+    assert_int_equal(hil_serial_unit_open("/dev/null", 115200, &u, err, sizeof err), -1);
+    assert_non_null(strstr(err, "not a tty"));
+    assert_int_equal(hil_serial_unit_open("", 115200, &u, err, sizeof err), -1);
+    assert_non_null(strstr(err, "path empty or longer"));
+    char longer[300];
+    memset(longer, 'x', sizeof longer - 1);
+    longer[sizeof longer - 1] = '\0';
+    assert_int_equal(hil_serial_unit_open(longer, 115200, &u, err, sizeof err), -1);
+    assert_int_equal(hil_serial_unit_open("/no/such/dir/u.tty", 115200, &u, err, sizeof err), -1);
+    assert_non_null(strstr(err, "cannot link"));
     /* no unit made the link: retried until the timeout, then given up */
     path_in_scratch(p, sizeof p, "nobody.tty");
     int64_t t0 = now_ns();
