@@ -3,6 +3,7 @@
 
 #include <stdio.h>
 #include <string.h>
+#include <strings.h>
 
 #include "hil_serial.h"
 #include "value_parse.h"
@@ -37,11 +38,11 @@ int hil_external_set(void *target, const char *key, const char *value, char *msg
     hil_external_t *x = target;
     x->keys_seen = 1;
     if (strcmp(key, "transport") == 0) {
-        if (strcmp(value, "unix") == 0) {
+        if (strcasecmp(value, "unix") == 0) {
             x->transport = HIL_TRANSPORT_UNIX;
-        } else if (strcmp(value, "tcp") == 0) {
+        } else if (strcasecmp(value, "tcp") == 0) {
             x->transport = HIL_TRANSPORT_TCP;
-        } else if (strcmp(value, "serial") == 0) {
+        } else if (strcasecmp(value, "serial") == 0) {
             x->transport = HIL_TRANSPORT_SERIAL;
         } else {
             (void)snprintf(msg, msg_len, "transport: '%s' is not one of unix, tcp, serial",
@@ -83,9 +84,9 @@ int hil_external_set(void *target, const char *key, const char *value, char *msg
         return 0;
     }
     if (strcmp(key, "mode") == 0) {
-        if (strcmp(value, "lockstep") == 0) {
+        if (strcasecmp(value, "lockstep") == 0) {
             x->mode = HIL_MODE_LOCKSTEP;
-        } else if (strcmp(value, "realtime") == 0) {
+        } else if (strcasecmp(value, "realtime") == 0) {
             x->mode = HIL_MODE_REALTIME;
         } else {
             (void)snprintf(msg, msg_len, "mode: '%s' is not one of lockstep, realtime", value);

@@ -14,8 +14,7 @@ typedef struct load_ctx {
     const ini_schema_t *schema;
     ini_seen_t *seen;
     FILE *fp;
-    char *line_buf; /* getline buffer */
-    size_t line_cap;
+    size_t bytes;   /* read so far: bounded by INI_LOADER_MAX_BYTES */
     int line;       /* number of the line inih is processing */
     int failed;     /* first error already in err */
     char *err;
@@ -85,32 +84,49 @@ static int check_header(load_ctx_t *c, const char *text)
     return 0;
 }
 
-/* fgets-style reader handed to inih: counts lines and pre-checks them. */
+/* fgets-style reader handed to inih: counts lines and pre-checks them.
+ * It reads a byte at a time and never more than the line's limit, so that
+ * an input with no line end (/dev/zero, a 300 MB comment) is refused after
+ * num bytes, in bounded memory, and a file is read to at most
+ * INI_LOADER_MAX_BYTES. */
 static char *counting_reader(char *str, int num, void *stream)
 {
     load_ctx_t *c = stream;
-    if (c->failed) {
+    if (c->failed || num < 4) {
         return NULL; /* stop inih after the first error */
     }
-    ssize_t got = getline(&c->line_buf, &c->line_cap, c->fp);
-    if (got < 0) {
-        return NULL;
+    size_t len = 0;
+    int ch = EOF;
+    while ((ch = getc(c->fp)) != EOF) {
+        /* inih needs room for "\r\n\0" beyond the text */
+        if (len + 2 > (size_t)num) {
+            c->line++;
+            fail_line(c, "line too long (more than %d characters)", num - 3);
+            return NULL;
+        }
+        if (++c->bytes > INI_LOADER_MAX_BYTES) {
+            c->line++;
+            fail_line(c, "file longer than %d bytes (not a scenario file?)",
+                      INI_LOADER_MAX_BYTES);
+            return NULL;
+        }
+        str[len++] = (char)ch;
+        if (ch == '\n') {
+            break;
+        }
     }
+    if (len == 0) {
+        return NULL; /* end of file, or a read error (ferror, after inih returns) */
+    }
+    str[len] = '\0';
     c->line++;
-    size_t len = (size_t)got;
-    /* inih needs room for "\r\n\0" beyond the text. */
-    if (num < 4 || len + 1 > (size_t)num) {
-        fail_line(c, "line too long (more than %d characters)", num - 3);
-        return NULL;
-    }
-    if (memchr(c->line_buf, '\0', len) != NULL) {
+    if (memchr(str, '\0', len) != NULL) {
         fail_line(c, "NUL byte in line (not a text file?)");
         return NULL;
     }
-    if (check_header(c, c->line_buf) != 0) {
+    if (check_header(c, str) != 0) {
         return NULL;
     }
-    memcpy(str, c->line_buf, len + 1);
     return str;
 }
 
@@ -216,7 +232,6 @@ int ini_load(const char *path, const ini_schema_t *schema, ini_seen_t *seen, cha
     int rc = ini_parse_stream(counting_reader, &c, handler, &c);
     int read_error = ferror(c.fp);
     int saved_errno = errno;
-    free(c.line_buf);
     (void)fclose(c.fp);
     if (c.failed) {
         return -1;

@@ -21,6 +21,7 @@
 
 #define INI_LOADER_MAX_SEEN 256  /* distinct keys one file may set */
 #define INI_LOADER_NAME_MAX 64   /* longest section or key name */
+#define INI_LOADER_MAX_BYTES 1048576 /* longest file read: 1 MiB, some 200 times a scenario */
 
 /* A section handled by another module's setter (e.g. [abs] by
  * abs_config_set). Returns 0 ok, 1 unknown key, 2 bad value (msg says why). */

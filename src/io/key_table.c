@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <strings.h>
 
 #include "utf8.h"
 #include "value_parse.h"
@@ -104,7 +105,8 @@ static int set_enum(const key_desc_t *d, char *field, const char *text, char *ms
                     size_t msg_len)
 {
     for (size_t i = 0; i < d->enum_count; i++) {
-        if (strcmp(d->enums[i].name, text) == 0) {
+        /* choices as booleans (value_parse_bool): without regard to case */
+        if (strcasecmp(d->enums[i].name, text) == 0) {
             memcpy(field, &d->enums[i].value, sizeof(int));
             return 0;
         }

@@ -207,7 +207,8 @@ static int check_cross_fields(const check_ctx_t *c, const scenario_file_t *f)
     return check_with_models(c, sc);
 }
 
-static int fill_labels(const char *path, scenario_file_t *f, char *err, size_t err_len)
+static int fill_labels(const char *path, const ini_seen_t *seen, scenario_file_t *f, char *err,
+                       size_t err_len)
 {
     if (f->name[0] == '\0') {
         const char *base = strrchr(path, '/');
@@ -227,8 +228,11 @@ static int fill_labels(const char *path, scenario_file_t *f, char *err, size_t e
     /* The name becomes a directory under --out: keep it a plain word. */
     for (const char *p = f->name; *p != '\0'; p++) {
         if (*p == '/' || (*p == '.' && p == f->name)) {
-            (void)snprintf(err, err_len, "%s: [scenario] name: '%s' must not contain '/' "
-                           "or start with '.'", path, f->name);
+            char why[160];
+            (void)snprintf(why, sizeof why, "'%s' must not contain '/' or start with '.'",
+                           f->name);
+            /* file:line when the name was set, the file alone when it came from it */
+            ini_key_error(err, err_len, path, seen, "scenario", "name", why);
             return -1;
         }
     }
@@ -280,7 +284,7 @@ int scenario_file_load_ext(const char *path, scenario_file_t *f, const ini_deleg
     if (ini_load(path, &schema, seen, err, err_len) != 0) {
         return -1;
     }
-    if (fill_labels(path, f, err, err_len) != 0) {
+    if (fill_labels(path, seen, f, err, err_len) != 0) {
         return -1;
     }
     const check_ctx_t c = {path, seen, err, err_len};

@@ -297,10 +297,11 @@ static void client_misses_drops_and_loses(void **state)
 }
 
 /* The whole path: hil_client_open in real time against the unit server
- * (a child process, `skidproof unit`'s function) on a Unix socket, at
- * pace 8 (0.25 ms a period): the run completes with a record of every
- * period. Whether a deadline is missed depends on the machine: not
- * asserted here. */
+ * (a child process, `skidproof unit`'s function) on a Unix socket, in
+ * real time (2 ms a period, 1 s): the run completes with a record of every
+ * period. Whether a deadline is missed depends on the machine, so it is
+ * not asserted, and lost_after is at its maximum, above the run's 500
+ * periods: a loaded machine cannot lose the unit and cut the run short. */
 static void realtime_run_against_the_unit(void **state)
 {
     (void)state;
@@ -324,7 +325,7 @@ static void realtime_run_against_the_unit(void **state)
     }
     f.external.enabled = 1;
     f.external.mode = HIL_MODE_REALTIME;
-    f.external.pace = 8.0;
+    f.external.lost_after = HIL_LOST_AFTER_MAX;
     (void)snprintf(f.external.address, sizeof f.external.address, "%s", sock);
     static hil_client_t c;
     sim_unit_ops_t ops;
@@ -332,7 +333,7 @@ static void realtime_run_against_the_unit(void **state)
     assert_int_equal(hil_client_open(&c, &f.external, f.sc.sim.control_period_s, &ops, err,
                                      sizeof err), 0);
     assert_int_equal(c.rt.on, 1);
-    assert_int_equal(c.rt.period_ns, 250000);
+    assert_int_equal(c.rt.period_ns, 2000000);
     static sim_summary_t s;
     int rc = sim_run_with_unit(&f.sc, &ops, NULL, NULL, &s, err, sizeof err);
     hil_client_close(&c);
@@ -341,7 +342,9 @@ static void realtime_run_against_the_unit(void **state)
     if (rc != SIM_OK) {
         fail_msg("%s", err);
     }
-    assert_true(c.rt.periods >= 490);
+    assert_int_equal(c.rt.lost, 0);
+    assert_true(s.end_time_s >= 0.999); /* to the end of the run */
+    assert_true(c.rt.periods >= 500);
     assert_int_equal(c.rt.jitter_us.n, (uint64_t)c.rt.periods);
     assert_int_equal(s.unit_missed_periods, c.rt.missed);
 }

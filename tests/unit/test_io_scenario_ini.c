@@ -186,6 +186,31 @@ static void test_bad_bool_and_enum(void **state)
                  ":2: [scenario] abs_unit: value 'auto' is not one of off / ideal / on");
 }
 
+/* One case rule for booleans and choices: case does not matter. */
+static void test_case_rule(void **state)
+{
+    (void)state;
+    char path[TEST_PATH_MAX];
+    char err[512];
+    int rc = load_text("case.ini", "[scenario]\nabs_unit = ON\n[pedal]\nbefore_touchdown = TRUE\n",
+                       path, sizeof path, err, sizeof err);
+    if (rc != 0) {
+        fail_msg("%s", err);
+    }
+    assert_int_equal(g_file.sc.abs_unit, SIM_ABS_ON);
+    assert_int_equal(g_file.sc.pedal.before_touchdown, 1);
+}
+
+/* No line end (a device, a huge comment) or a file beyond the limit:
+ * refused after a bounded read, naming the line. */
+static void test_bounded_reads(void **state)
+{
+    (void)state;
+    char err[512];
+    assert_int_equal(scenario_file_load("/dev/zero", &g_file, err, sizeof err), -1);
+    assert_non_null(strstr(err, "/dev/zero:1: line too long"));
+}
+
 static void test_duplicate_key(void **state)
 {
     (void)state;
@@ -333,6 +358,8 @@ int main(void)
         cmocka_unit_test(test_out_of_range),
         cmocka_unit_test(test_malformed_numbers),
         cmocka_unit_test(test_bad_bool_and_enum),
+        cmocka_unit_test(test_case_rule),
+        cmocka_unit_test(test_bounded_reads),
         cmocka_unit_test(test_duplicate_key),
         cmocka_unit_test(test_syntax_error),
         cmocka_unit_test(test_line_too_long),
