@@ -68,12 +68,11 @@ CHECK_TARGETS := proof-replay lint layers-check coverage-gate mcdc-gate fuzz-rep
                  faults-sweep property-gate-selftest trace-selftest trace-check \
                  report-render-selftest
 .PHONY: check-targets
-# CHECK_JOBS jobs on the machine's two cores: the scheduler shares a core
-# between runnable processes, not between users, so beside two CPU-bound
-# processes of someone else (load 4) make check with 2 jobs got 0.8 of a
-# core (25 min 19 s at 8cc771e); with 4 it takes a larger share. On a quiet
-# machine the total CPU over two cores decides either way.
-CHECK_JOBS ?= 4
+# CHECK_JOBS jobs, one per core: CHECK_FIRST orders the jobs for two
+# workers. At load 5-6 (two CPU-bound processes and a third, stray, beside
+# it) a fresh make check with 2 jobs ran at 0.8 of a core: 1519 s at
+# 8cc771e.
+CHECK_JOBS ?= 2
 check:
 	@start=$$(date +%s); \
 	$(MAKE) --no-print-directory -j$(CHECK_JOBS) --output-sync=target check-targets || exit 1; \
