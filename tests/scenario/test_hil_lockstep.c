@@ -31,6 +31,7 @@
 #include <glob.h>
 
 #include "hil_client.h"
+#include "hil_fake.h"
 #include "hil_server.h"
 #include "scenario_ini.h"
 #include "summary_json.h"
@@ -94,26 +95,11 @@ static void set_address(hil_external_t *x, const char *a)
     memcpy(x->address, a, n + 1);
 }
 
-/* A unit process serving `sessions` runs on the endpoint (baud: the
- * serial line's rate). */
 static pid_t start_unit_baud(hil_transport_kind_t kind, const char *address, long baud,
                              const abs_params_t *p, long sessions)
 {
-    (void)fflush(NULL); /* the child exits with exit(): nothing buffered twice */
-    pid_t pid = fork();
+    pid_t pid = hil_fake_start_unit(kind, address, baud, p, sessions);
     assert_true(pid >= 0);
-    if (pid == 0) {
-        static hil_server_opts_t o;
-        char err[256];
-        o.kind = kind;
-        o.address = address;
-        o.baud = baud;
-        o.params = *p;
-        o.idle_timeout_us = 5000000;
-        o.sessions = sessions;
-        /* exit, not _exit: the coverage build records the server's lines */
-        exit(hil_serve(&o, NULL, err, sizeof err) == 0 ? 0 : 3);
-    }
     return pid;
 }
 

@@ -8,11 +8,21 @@
 #define SKIDPROOF_TEST_HIL_FAKE_H
 
 #include <stdint.h>
+#include <sys/types.h>
 
+#include "abs_params.h"
 #include "hil_codec.h"
+#include "hil_transport.h"
 
 /* *rep zeroed, with req's sequence number and period; when req is HELLO,
  * the accepting CONFIG, and 1 is returned (else 0). */
 int hil_fake_reply(const hil_msg_t *req, uint32_t params_id, hil_msg_t *rep);
+
+/* A child process serving `sessions` runs on the endpoint with hil_serve
+ * (the function of `skidproof unit --listen`; baud: a serial line's rate,
+ * unused for sockets); it exits 0, or 3 when it cannot listen. -1 when
+ * the fork failed. */
+pid_t hil_fake_start_unit(hil_transport_kind_t kind, const char *address, long baud,
+                          const abs_params_t *p, long sessions);
 
 #endif /* SKIDPROOF_TEST_HIL_FAKE_H */

@@ -310,19 +310,8 @@ static void realtime_run_against_the_unit(void **state)
     f.sc.sim.max_time_s = 1.0;
     char sock[64];
     (void)snprintf(sock, sizeof sock, "/tmp/skidproof-rt-%d.sock", (int)getpid());
-    (void)fflush(NULL);
-    pid_t pid = fork();
+    pid_t pid = hil_fake_start_unit(HIL_TRANSPORT_UNIX, sock, 0, &f.sc.abs, 1);
     assert_true(pid >= 0);
-    if (pid == 0) {
-        static hil_server_opts_t o;
-        char e[256];
-        o.kind = HIL_TRANSPORT_UNIX;
-        o.address = sock;
-        o.params = f.sc.abs;
-        o.idle_timeout_us = 5000000;
-        o.sessions = 1;
-        exit(hil_serve(&o, NULL, e, sizeof e) == 0 ? 0 : 3);
-    }
     f.external.enabled = 1;
     f.external.mode = HIL_MODE_REALTIME;
     f.external.lost_after = HIL_LOST_AFTER_MAX;
